@@ -130,6 +130,14 @@ class RunExecutor {
   /// Reports a failed run; returns the short reason for the table's closing line.
   std::string ReportFailure(const sema::RunSpec& run, const solve::Result& r,
                             const ModelSystem& system);
+  /// The first statement of DYNAMIC whose value is NaN or infinite after an evaluation.
+  const eval::StatementMark* NotFinite() const;
+  /// An output point where a value is not finite: the run fails there.
+  void ReportNotFinite(const sema::RunSpec& run, double t);
+  /// Re-evaluates DYNAMIC on a copy of a failing point and reports the statement that
+  /// went wrong there (or `why`); returns the short reason.
+  std::string ReportBadStatement(const sema::RunSpec& run, double time, std::vector<double> copy,
+                                 eval::Runtime rt_copy, const std::string& why);
   out::RunInfo Header(const sema::RunSpec& run, int run_count, const ResolvedTimer& timer,
                       sema::Method method, const std::vector<sema::SymbolId>& columns);
 
@@ -313,7 +321,13 @@ std::string RunExecutor::ReportFailure(const sema::RunSpec& run, const solve::Re
     copy[prog_.state_slots[i]] = y[i];
   }
   copy[prog_.time_slot] = time;
-  eval::Runtime rt_copy = rt_;  // the re-evaluation must not record table clamps
+  return ReportBadStatement(run, time, std::move(copy), rt_, why);
+}
+
+std::string RunExecutor::ReportBadStatement(const sema::RunSpec& run, double time,
+                                            std::vector<double> copy, eval::Runtime rt_copy,
+                                            const std::string& why) {
+  // The re-evaluation runs on copies: it must not record table clamps.
   rt_copy.fault = {};
   const eval::StatementMark* bad = eval::FindBadStatement(prog_.dynamic, copy.data(), &rt_copy);
   std::string what = bad ? fmt::format("{} is {}", bad->what, ShowValue(copy[bad->slot])) : why;
@@ -331,6 +345,26 @@ std::string RunExecutor::ReportFailure(const sema::RunSpec& run, const solve::Re
   }
   AddFortranError(d);
   return what;
+}
+
+const eval::StatementMark* RunExecutor::NotFinite() const {
+  for (const eval::StatementMark& m : prog_.dynamic.marks)
+    if (!std::isfinite(slots_[m.slot])) return &m;
+  return nullptr;
+}
+
+void RunExecutor::ReportNotFinite(const sema::RunSpec& run, double t) {
+  // The output point again, every block as defined there (ModelSystem::Sample).
+  eval::Runtime rt_copy = rt_;
+  if (rt_copy.switch_policy == eval::Runtime::SwitchPolicy::kLocked)
+    rt_copy.switch_policy = eval::Runtime::SwitchPolicy::kSample;
+  rt_copy.interval_end = std::numeric_limits<double>::infinity();
+  std::vector<double> copy = slots_;
+  copy[prog_.interval_end_slot] = rt_copy.interval_end;
+  const std::string what = ReportBadStatement(run, t, std::move(copy), std::move(rt_copy),
+                                              "a value is not a finite number");
+  obs_.End({out::RunEnd::Reason::kFailed, t, what});
+  WarnClamps(run);
 }
 
 /// A continued run goes on from where the run before stopped; that run must have ended
@@ -507,20 +541,27 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   if (debug.active()) {
     system.SetAcceptHook([&](double t, const double* state) {
       if (!debug.active()) return;
-      system.Evaluate(t, state);
+      system.Sample(t, state);
       debug.At(t, slots_.data(), obs_);
     });
   }
   std::vector<double> row(columns.size());
   double last_row = -std::numeric_limits<double>::infinity();
   std::vector<double> sample(plan.sampled.size());
+  bool not_finite = false;  // a value at an output point was NaN or infinite: the run stops
+  double not_finite_at = 0;
   auto emit = [&](double t, const double* state) {
-    last_row = t;
     // An output point: DYNAMIC's WRITEs print here, before the row (never in the
-    // solver's trial evaluations, docs/semantics.md "WRITE and FORMAT").
+    // solver's trial evaluations, docs/semantics.md "WRITE and FORMAT"). Every block
+    // gives its defined value at t, and no NaN or infinity is ever printed.
     rt_.writing = true;
-    system.Evaluate(t, state);
+    system.Sample(t, state);
     rt_.writing = false;
+    if ((not_finite = NotFinite() != nullptr)) {
+      not_finite_at = t;
+      return false;
+    }
+    last_row = t;
     auto [print, sampled] = plan.sampled.empty() ? std::pair{true, false} : grid.At(t);
     if (print) {
       for (size_t i = 0; i < columns.size(); ++i) row[i] = slots_[columns[i]];
@@ -535,7 +576,10 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   if (y.empty()) {
     // No integrators: the model is a function of TIME only; print it on the grid.
     for (double t : s.output_times) {
-      emit(t, y.data());
+      if (!emit(t, y.data())) {
+        ReportNotFinite(run, not_finite_at);
+        return false;
+      }
       system.AcceptStep(t, y.data());  // the print grid is its step grid
     }
     const bool terminal_ok = RunTerminal(run);
@@ -556,6 +600,10 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   }
   stats = r.stats;
   WarnChattering(run, system);
+  if (r.status == solve::Result::Status::kStopped && not_finite) {
+    ReportNotFinite(run, not_finite_at);
+    return false;
+  }
   if (r.status == solve::Result::Status::kFailed) {
     std::string why = ReportFailure(run, r, system);
     double when =
@@ -567,11 +615,14 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   out::RunEnd end{out::RunEnd::Reason::kFinTim, r.t_end, ""};
   if (r.status == solve::Result::Status::kRoot && r.root_index >= 0) {
     // FINISH: a last row at the stop time, then the condition on the closing line.
-    if (last_row < r.t_end) emit(r.t_end, y.data());
+    if (last_row < r.t_end && !emit(r.t_end, y.data())) {
+      ReportNotFinite(run, not_finite_at);
+      return false;
+    }
     const size_t which = static_cast<size_t>(run.finish.at(static_cast<size_t>(r.root_index)));
     end = {out::RunEnd::Reason::kFinish, r.t_end, model_.finish.at(which).text};
   }
-  system.Evaluate(r.t_end, y.data());
+  system.Sample(r.t_end, y.data());
   const bool terminal_ok = RunTerminal(run);
   obs_.End(end);
   WarnClamps(run);

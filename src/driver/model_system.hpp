@@ -35,6 +35,24 @@ class ModelSystem final : public solve::OdeSystem {
     eval::Execute(p_.dynamic, slots_, rt_);
   }
 
+  /// An output point (a printed row, PREPARE, DEBUG, TERMINAL's values): DYNAMIC at
+  /// (t, y) with every block as defined at t, whatever the locked modes and the interval
+  /// being integrated (the value that holds from a switching time on, STEP and IMPULS at
+  /// FINTIM included); the recorded modes are not touched.
+  void Sample(double t, const double* y) {
+    if (rt_ == nullptr) return Evaluate(t, y);
+    const eval::Runtime::SwitchPolicy policy = rt_->switch_policy;
+    const double end = slots_[p_.interval_end_slot], rt_end = rt_->interval_end;
+    // Free switches (fixed-step methods) are evaluated as defined already.
+    if (policy == eval::Runtime::SwitchPolicy::kLocked)
+      rt_->switch_policy = eval::Runtime::SwitchPolicy::kSample;
+    slots_[p_.interval_end_slot] = rt_->interval_end = std::numeric_limits<double>::infinity();
+    Evaluate(t, y);
+    rt_->switch_policy = policy;
+    slots_[p_.interval_end_slot] = end;
+    rt_->interval_end = rt_end;
+  }
+
   bool Derivatives(double t, const double* y, double* ydot) override {
     Trial(t, y);
     const size_t n = p_.rate_slots.size();

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace csmp::driver {
 
@@ -77,11 +79,23 @@ std::string TimerTooLarge(const ResolvedTimer& t, double t0, bool fixed_step) {
   return "";
 }
 
+double NearestDecimal(double v) {
+  if (!std::isfinite(v) || v == 0) return v;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", v);
+  const double d = std::strtod(text, nullptr);
+  // Only a few roundoffs away: 0.30000000000000004 is 0.3, but a time such as
+  // 3 * (1/3) keeps all its digits.
+  const double ulp = std::nextafter(std::fabs(v), HUGE_VAL) - std::fabs(v);
+  return std::fabs(d - v) <= 4 * ulp ? d : v;
+}
+
 std::vector<double> OutputGrid(double t0, double fintim, double interval) {
   auto n = static_cast<long>(std::llround((fintim - t0) / interval));
   std::vector<double> grid;
   grid.reserve(static_cast<size_t>(n) + 1);
-  for (long k = 0; k < n; ++k) grid.push_back(t0 + static_cast<double>(k) * interval);
+  for (long k = 0; k < n; ++k)
+    grid.push_back(NearestDecimal(t0 + static_cast<double>(k) * interval));
   grid.push_back(fintim);
   return grid;
 }

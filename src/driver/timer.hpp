@@ -33,8 +33,13 @@ ResolvedTimer ResolveTimer(const sema::Timer& timer, std::vector<std::string>& a
 /// almost always a mistyped exponent.
 std::string TimerTooLarge(const ResolvedTimer& timer, double t0, bool fixed_step);
 
+/// The double nearest the short decimal that v is a few roundoffs away from (t0 +
+/// k*PRDEL = 0.30000000000000004 is 0.3), else v: output times print as the decimal
+/// value in every format, and TIME there is that value.
+double NearestDecimal(double v);
+
 /// t0 + k*interval for k = 0..n with t0 + n*interval == fintim (the last time is fintim
-/// exactly).
+/// exactly), each the NearestDecimal.
 std::vector<double> OutputGrid(double t0, double fintim, double interval);
 
 }  // namespace csmp::driver

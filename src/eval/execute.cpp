@@ -435,6 +435,14 @@ int64_t FreeMode(const Instr& in, const double* s) {
   }
 }
 
+}  // namespace
+
+bool IsKinkBlock(Opcode op) {
+  return op == Opcode::kAbs || op == Opcode::kLimit || op == Opcode::kDeadsp || op == Opcode::kRamp;
+}
+
+namespace {
+
 bool IsBitMode(Opcode op) {
   return op == Opcode::kBAnd || op == Opcode::kBIor || op == Opcode::kBNand ||
          op == Opcode::kBNor || op == Opcode::kBEor || op == Opcode::kBEquiv ||
@@ -582,28 +590,38 @@ double Switched(const Instr& in, const double* s, Runtime* rt) {
   if (in.op == Opcode::kModint) rt->switch_value[m] = s[in.a];
   if (in.op == Opcode::kQntzr && !QntzrLockable(in, s)) return Quantize(s[in.a], s[in.b]);
   int64_t& mode = rt->modes[m];
+  const Runtime::SwitchPolicy policy = rt->switch_policy;
   if (rt->unlocked[m] != 0) {  // chattering: decided at every evaluation, no more events
-    mode = FreeMode(in, s);
-    const double out = SwitchValue(in, s, mode, g);
+    const int64_t now = FreeMode(in, s);
+    if (policy != Runtime::SwitchPolicy::kSample) mode = now;
+    const double out = SwitchValue(in, s, now, g);
     g[0] = g[1] = 1.0;
     return out;
   }
-  if (rt->switch_policy != Runtime::SwitchPolicy::kLocked) {
+  int64_t used = mode;
+  if (policy == Runtime::SwitchPolicy::kSample || IsKinkBlock(in.op)) {
+    // As defined at this point, whatever the recorded mode: an output point, or a block
+    // whose value is continuous (its kinks are still roots, for accuracy).
+    used = FreeMode(in, s);
+    if (policy == Runtime::SwitchPolicy::kFree || policy == Runtime::SwitchPolicy::kUpdate)
+      mode = used;
+  } else if (policy != Runtime::SwitchPolicy::kLocked) {
     const int8_t c0 = rt->crossed[2 * m], c1 = rt->crossed[2 * m + 1];
-    if (rt->switch_policy == Runtime::SwitchPolicy::kUpdate && (c0 != 0 || c1 != 0)) {
+    if (policy == Runtime::SwitchPolicy::kUpdate && (c0 != 0 || c1 != 0)) {
       if (c0 != 0) mode = ModeAfterCrossing(in, mode, 0, c0);
       if (c1 != 0) mode = ModeAfterCrossing(in, mode, 1, c1);
     } else {
       mode = FreeMode(in, s);
     }
+    used = mode;
   }
-  const double out = SwitchValue(in, s, mode, g);
+  const double out = SwitchValue(in, s, used, g);
   // A switching function exactly zero (ABS(V) with V(0) = 0, a root found exactly) is
   // moved off zero to the side its mode stands for, so that the root finder sees it
   // leave to the other side; the shift is far below any value a model computes.
   constexpr double kOffZero = 1e-300;
-  g[0] += Side(in.op, mode, 0) * kOffZero;
-  g[1] += Side(in.op, mode, 1) * kOffZero;
+  g[0] += Side(in.op, used, 0) * kOffZero;
+  g[1] += Side(in.op, used, 1) * kOffZero;
   return out;
 }
 

@@ -186,8 +186,11 @@ struct Runtime {
   // --- switches (Program::switches), docs/methods.md §5
   /// kFree: every evaluation decides a switch from its argument (fixed-step methods, and
   /// INITIAL/TERMINAL); kUpdate: it decides, and records the mode; kLocked: the recorded
-  /// mode is used whatever the argument, so that the model is smooth between events.
-  enum class SwitchPolicy : uint8_t { kFree, kUpdate, kLocked };
+  /// mode of a discontinuous switch is used whatever the argument, so that the model is
+  /// smooth between events (a continuous block with a kink, IsKinkBlock, is evaluated as
+  /// defined even then); kSample: every block as defined at this point, nothing recorded
+  /// (the values printed at an output point, docs/methods.md §5).
+  enum class SwitchPolicy : uint8_t { kFree, kUpdate, kLocked, kSample };
   SwitchPolicy switch_policy = SwitchPolicy::kFree;
   /// The end of the interval being integrated: an IMPULS due exactly there is the left
   /// limit (0) until the next interval starts.
@@ -229,6 +232,12 @@ double InterpolateLinear(const TableRuntime& t, double x);
 /// NLFGEN: the parabola through x(i-1), x(i), x(i+1) on [x(i), x(i+1)] (the first
 /// three points in the first interval), clamped like AFGEN. Two-point tables are linear.
 double InterpolateQuadratic(const TableRuntime& t, double x);
+
+/// A switch whose value is continuous in its arguments, with a kink (ABS, LIMIT, DEADSP,
+/// RAMP): always evaluated as defined, trial evaluations included, so that it never
+/// leaves its range; its kinks are still located as roots. The other switches are
+/// discontinuous and keep their mode locked between events (docs/methods.md §5).
+bool IsKinkBlock(Opcode op);
 
 /// Compiles a checked model. Never fails: sema has rejected what cannot run.
 Program Compile(const sema::Model& model);
