@@ -46,6 +46,8 @@ class ModelSystem final : public solve::OdeSystem {
     // Free switches (fixed-step methods) are evaluated as defined already.
     if (policy == eval::Runtime::SwitchPolicy::kLocked)
       rt_->switch_policy = eval::Runtime::SwitchPolicy::kSample;
+    for (size_t m = 0; m < event_time_.size(); ++m)
+      rt_->at_equality[m] = std::fabs(t - event_time_[m]) <= solve::EventTimeTolerance(t);
     slots_[p_.interval_end_slot] = rt_->interval_end = std::numeric_limits<double>::infinity();
     Evaluate(t, y);
     rt_->switch_policy = policy;
@@ -114,9 +116,11 @@ class ModelSystem final : public solve::OdeSystem {
   void SwitchModes(double t, double* y, const std::vector<std::pair<int, int>>& crossed) override {
     if (rt_ == nullptr || p_.switches.empty()) return;
     std::vector<int8_t> crossing(2 * p_.switches.size(), 0);
+    event_time_.resize(p_.switches.size(), -std::numeric_limits<double>::infinity());
     for (auto [root, dir] : crossed) {
       const size_t j = static_cast<size_t>(root) - finish_.size();
       crossing[j] = static_cast<int8_t>(dir);
+      event_time_[j / 2] = t;
       NoteEvent(j / 2, t);
     }
     const std::vector<int64_t> before = rt_->modes;
@@ -223,6 +227,7 @@ class ModelSystem final : public solve::OdeSystem {
   double chatter_span_ = 0;
   std::vector<std::deque<double>> history_;
   std::vector<std::pair<size_t, double>> unlocked_;
+  std::vector<double> event_time_;  ///< per switch: the time of its last switching event
   bool failed_ = false;
   double fail_time_ = 0;
   std::vector<double> fail_state_;

@@ -473,6 +473,29 @@ int64_t ModeAfterCrossing(const Instr& in, int64_t mode, int j, int dir) {
   }
 }
 
+/// The mode that holds exactly where switching function j is zero, for a switch that
+/// was in `before` and crossed it in direction dir: the branch of the definition that
+/// includes the equality (INSW's X1 = 0 gives X3, FCNSW's X3, .GT. false, .GE. true).
+int64_t ModeAtEquality(const Instr& in, int64_t before, int j, int dir) {
+  if (IsBitMode(in.op)) return before & ~(int64_t{1} << j);  // an argument of 0 is false
+  switch (in.op) {
+    case Opcode::kFcnsw:
+      return 1;
+    case Opcode::kQntzr:  // (k - 1/2)P < X <= (k + 1/2)P: a bound belongs to the level below
+      return j == 1 && dir < 0 ? before - 1 : before;
+    case Opcode::kLt:
+    case Opcode::kGt:
+      return 0;
+    case Opcode::kLimit:
+    case Opcode::kDeadsp:
+    case Opcode::kAbs:
+    case Opcode::kRamp:  // continuous: either side gives the same value
+      return ModeAfterCrossing(in, before, j, dir);
+    default:  // INSW, COMPAR, .LE., .GE., SIGN, STEP, SINE: on from the switching point
+      return 1;
+  }
+}
+
 /// The side of switching function j that `mode` stands for: +1 for g >= 0 (or g > 0),
 /// -1 for the other side.
 double Side(Opcode op, int64_t mode, int j) {
@@ -605,9 +628,15 @@ double Switched(const Instr& in, const double* s, Runtime* rt) {
     used = FreeMode(in, s);
     if (policy == Runtime::SwitchPolicy::kFree || policy == Runtime::SwitchPolicy::kUpdate)
       mode = used;
+    // At its own switching event the argument is at the switching point, up to the
+    // root finder's tolerance: the definition's value there is the equality's branch.
+    if (policy == Runtime::SwitchPolicy::kSample && rt->at_equality[m] != 0 && !IsKinkBlock(in.op))
+      used = rt->equality_mode[m];
   } else if (policy != Runtime::SwitchPolicy::kLocked) {
     const int8_t c0 = rt->crossed[2 * m], c1 = rt->crossed[2 * m + 1];
     if (policy == Runtime::SwitchPolicy::kUpdate && (c0 != 0 || c1 != 0)) {
+      const int j = c1 != 0 ? 1 : 0;
+      rt->equality_mode[m] = ModeAtEquality(in, mode, j, j == 1 ? c1 : c0);
       if (c0 != 0) mode = ModeAfterCrossing(in, mode, 0, c0);
       if (c1 != 0) mode = ModeAfterCrossing(in, mode, 1, c1);
     } else {

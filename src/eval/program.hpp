@@ -204,6 +204,11 @@ struct Runtime {
   std::vector<int8_t> crossed;       ///< per switching function: +1/-1 the crossing just found
   std::vector<uint8_t> unlocked;     ///< per switch: chattering, evaluated freely from now on
   std::vector<double> switch_value;  ///< MODINT: its IC at the last evaluation
+  /// Per switch: the mode its definition gives exactly at its last switching event (the
+  /// branch that includes the equality), and, in kSample, whether the point sampled is
+  /// that event's time.
+  std::vector<int64_t> equality_mode;
+  std::vector<uint8_t> at_equality;
   /// Sizes the switch state for `count` switches, all unlocked modes 0.
   void ResetSwitches(size_t count) {
     switch_policy = SwitchPolicy::kFree;
@@ -212,6 +217,8 @@ struct Runtime {
     crossed.assign(2 * count, 0);
     unlocked.assign(count, 0);
     switch_value.assign(count, 0.0);
+    equality_mode.assign(count, 0);
+    at_equality.assign(count, 0);
   }
   RuntimeFault fault;  ///< the first run-time error of the run (cleared with the memory)
 

@@ -229,7 +229,8 @@ bool AdaptiveRun::OnRoot(double t, double hi) {
                                     t));
     return false;
   }
-  if (!SampleStep(t, t)) return false;
+  // Outputs at the event's time (up to the root finder's tolerance) come after it.
+  if (!SampleStep(t, t - EventTimeTolerance(t))) return false;
   system_.AcceptStep(t, y_.data());
   system_.SwitchModes(t, y_.data(), crossed);
   if (!SampleThrough(t)) return false;

@@ -84,6 +84,11 @@ struct Settings {
 /// Called at each output time with the state there; return false to stop.
 using Sampler = std::function<bool(double t, const double* y)>;
 
+/// An output time this close to a switching event is that event's time: it is sampled
+/// after the event, and the switch shows its value at the switching point (the root
+/// finder locates the event only to about 100 roundoffs of the time and step).
+inline double EventTimeTolerance(double t) { return 1e-12 * (t < 0 ? -t : t) + 1e-12; }
+
 struct Stats {
   long steps = 0;
   long rhs_evals = 0;
