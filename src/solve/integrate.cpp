@@ -233,7 +233,7 @@ bool AdaptiveRun::OnRoot(double t, double hi) {
   if (!SampleStep(t, t - EventTimeTolerance(t))) return false;
   system_.AcceptStep(t, y_.data());
   system_.SwitchModes(t, y_.data(), crossed);
-  if (!SampleThrough(t)) return false;
+  if (!SampleThrough(std::fmin(t + EventTimeTolerance(t), hi))) return false;
   ++result_.stats.events;
   if (hi - t <= Tiny(t, hi)) return true;  // the next interval restarts anyway
   ++result_.stats.restarts;
@@ -259,7 +259,8 @@ bool AdaptiveRun::IntegrateInterval(double lo, double hi) {
   double t = lo;
   while (t < hi) {
     // tout only guides the solver's first step estimate, as in its normal mode.
-    const bool to_output = out_ < s_.output_times.size() && s_.output_times[out_] < hi;
+    const bool to_output = out_ < s_.output_times.size() && s_.output_times[out_] < hi &&
+                           s_.output_times[out_] - t > EventTimeTolerance(t);
     const double tout = to_output ? s_.output_times[out_] : hi;
     const StepOutcome outcome = backend_->OneStep(tout, yv_.get(), &t);
     if (outcome == StepOutcome::kError) return Fail(t);
