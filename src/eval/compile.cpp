@@ -245,11 +245,15 @@ int32_t Compiler::EmitCall(const Expr& e, int32_t dst) {
     case Builtin::kAtan2:
     case Builtin::kAmod:
     case Builtin::kMod:
+    case Builtin::kDim:
+    case Builtin::kIdim:
     case Builtin::kSign: {
       int32_t a = Emit(e.args[0], -1);
       int32_t b = Emit(e.args[1], -1);
+      const bool dim = e.builtin == Builtin::kDim || e.builtin == Builtin::kIdim;
       Opcode op = e.builtin == Builtin::kAtan2  ? Opcode::kAtan2
                   : e.builtin == Builtin::kSign ? Opcode::kSign
+                  : dim                         ? Opcode::kDim
                                                 : Opcode::kMod;
       if (dst < 0) dst = Temp();
       const int32_t m = op == Opcode::kSign ? SwitchIndex(op, e.loc) : -1;

@@ -787,6 +787,11 @@ double Switched(const Instr& in, const double* s, Runtime* rt) {
       s[in.dst] = m;
       break;
     }
+    case Opcode::kDim: {  // as defined (a - b for a > b, else 0): continuous, never negative
+      const double b = s[in.b];
+      s[in.dst] = a > b ? a - b : 0.0;
+      break;
+    }
     case Opcode::kMod: {
       const double b = s[in.b];
       s[in.dst] = a - std::trunc(a / b) * b;

@@ -64,6 +64,7 @@ bool CallIsInteger(Builtin b, const std::vector<Expr>& args) {
   for (const Expr& a : args) all_int = all_int && a.integer;
   switch (b) {
     case Builtin::kIabs:
+    case Builtin::kIdim:
     case Builtin::kMax0:
     case Builtin::kMin0:
     case Builtin::kIfix:
