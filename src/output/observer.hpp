@@ -32,9 +32,12 @@ struct PlotInfo {
   std::vector<std::size_t> printed;    ///< printed right of the plot (PRTPLT)
   std::optional<double> lower, upper;  ///< a fixed scale limit (PRTPLT)
   bool group = false;                  ///< one scale for all plotted (PAGE GROUP)
-  bool xy = false;  ///< PAGE XYPLOT: plotted[1..] against plotted[0] instead of TIME
-  int width = 0;    ///< PAGE WIDTH: print positions of the plot (0: the default)
-  int height = 0;   ///< PAGE HEIGHT: lines of an XY plot (0: the default)
+  bool xy = false;       ///< PAGE XYPLOT: plotted[1..] against plotted[0] instead of TIME
+  int width = 0;         ///< PAGE WIDTH: print positions of the plot (0: the default)
+  int height = 0;        ///< PAGE HEIGHT: lines of an XY plot (0: the default)
+  bool contour = false;  ///< PAGE CONTOUR: plotted = X, Y, Z; Z's level digit at (X, Y)
+  bool shade = false;    ///< PAGE SHADE: '.' between each variable's zero and its point
+  bool ntab = false;     ///< PAGE NTAB: no values printed left of a plot against TIME
 };
 
 /// CALL DEBUG: the values of the model's variables at one point of a run.

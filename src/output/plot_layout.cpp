@@ -1,8 +1,9 @@
 // Printer plots and RANGE: takes a run's RunInfo and the values sampled at every
 // OUTDEL and gives the plot pages (PRTPLT, CSMP III OUTPUT against TIME or, with
-// PAGE XYPLOT, against the card's first variable), the OUTPUT tables (6-9
-// variables in columns, 10 or more in rows) and the RANGE table as text. The
-// layout and the scale rule are in docs/output.md §2a-2b.
+// PAGE XYPLOT, against the card's first variable; PAGE CONTOUR's level digits;
+// SHADE and NTAB), the OUTPUT tables (6-9 variables in columns, 10 or more in
+// rows) and the RANGE table as text. The layout and the scale rule are in
+// docs/output.md §2a-2b.
 #include "output/plot_layout.hpp"
 
 #include <fmt/format.h>
@@ -115,6 +116,18 @@ Scale Joint(const std::vector<Extremes>& ext) {
   return NiceScale(lo, hi);
 }
 
+// PAGE SHADE: '.' on the blank positions from `base` (the position of zero,
+// at the edge when zero is off the scale) to `pos`, the point. `line` is one
+// plot line against TIME, or one column of an XY plot.
+void Shade(std::string& line, int pos, int base) {
+  const int n = static_cast<int>(line.size());
+  if (pos == -2) return;
+  pos = std::clamp(pos, 0, n - 1);
+  base = std::clamp(base, 0, n - 1);
+  for (int k = std::min(pos, base); k <= std::max(pos, base); ++k)
+    if (line[static_cast<std::size_t>(k)] == ' ') line[static_cast<std::size_t>(k)] = '.';
+}
+
 // Marks one value on a plot line against TIME. Off the scale it is '<' in the
 // first column or '>' in the last; one plotted variable gets S2's bar, dashes
 // from the left edge to the point.
@@ -151,7 +164,8 @@ void Plot(std::string& out, const RunInfo& run, const PlotInfo& p, const Samples
   out += '\n';
   std::string head;
   Field(head, run.names.time);
-  for (std::size_t v : p.plotted) Field(head, run.sampled[v]);
+  if (!p.ntab)
+    for (std::size_t v : p.plotted) Field(head, run.sampled[v]);
   head += "  " + Grid('-', width);
   for (std::size_t v : p.printed) Field(head, run.sampled[v]);
   Line(out, head);
@@ -159,52 +173,42 @@ void Plot(std::string& out, const RunInfo& run, const PlotInfo& p, const Samples
     const double* row = &s.values[r * n];
     std::string line;
     Field(line, FormatTime(s.times[r]));
-    for (std::size_t v : p.plotted) Field(line, FormatValue(row[v]));
+    if (!p.ntab)
+      for (std::size_t v : p.plotted) Field(line, FormatValue(row[v]));
     std::string plot = Grid(' ', width);
+    for (std::size_t i = 0; p.shade && i < p.plotted.size(); ++i)
+      Shade(plot, Position(row[p.plotted[i]], scales[i], width), Position(0, scales[i], width));
     for (std::size_t i = 0; i < p.plotted.size(); ++i)
       Mark(plot, Position(row[p.plotted[i]], scales[i], width), kPlotChars[i],
-           p.plotted.size() == 1);
+           p.plotted.size() == 1 && !p.shade);
     line += "  " + plot;
     for (std::size_t v : p.printed) Field(line, FormatValue(row[v]));
     Line(out, line);
   }
 }
 
-// PAGE XYPLOT: plotted[1..] (one shared vertical scale) against plotted[0].
-// Rows from the upper limit down; the scale values left of the grid rows and
-// under the grid columns.
-void XyPlot(std::string& out, const RunInfo& run, const PlotInfo& p, const Samples& s) {
-  const std::size_t n = run.sampled.size();
-  const int width = p.width > 0 ? p.width : kXyWidth;
-  const int height = p.height > 0 ? p.height : kXyHeight;
-  const std::size_t x = p.plotted.front();
-  const std::vector<std::size_t> ys(p.plotted.begin() + 1, p.plotted.end());
-  const Extremes xe = Find(run, s, x);
-  const Scale xs = NiceScale(xe.min, xe.max);
-  std::vector<Extremes> ext;
-  for (std::size_t v : ys) ext.push_back(Find(run, s, v));
-  const Scale vs = Joint(ext);
-  out += Heading(run);
-  Line(out, fmt::format("X AXIS = {}  SCALE {} TO {}  MINIMUM {}  MAXIMUM {}", run.sampled[x],
-                        FormatValue(xs.lower), FormatValue(xs.upper), FormatValue(xe.min),
-                        FormatValue(xe.max)));
-  for (std::size_t i = 0; i < ys.size(); ++i)
-    Legend(out, kPlotChars[i], run.sampled[ys[i]], vs, ext[i]);
-  out += '\n';
+void AxisLine(std::string& out, const char* axis, const std::string& name, const Scale& sc,
+              const Extremes& e) {
+  Line(out, fmt::format("{} AXIS = {}  SCALE {} TO {}  MINIMUM {}  MAXIMUM {}", axis, name,
+                        FormatValue(sc.lower), FormatValue(sc.upper), FormatValue(e.min),
+                        FormatValue(e.max)));
+}
+
+// The lines of an XY page, top line first: 'I' grid columns, '-' grid lines.
+std::vector<std::string> XyGrid(int width, int height) {
   std::vector<std::string> grid(static_cast<std::size_t>(height), Grid(' ', width));
   for (int i = 0; i <= kDivisions; ++i)
     grid[static_cast<std::size_t>(GridAt(i, height))] = Grid('-', width);
-  for (std::size_t r = 0; r < s.times.size(); ++r) {
-    const double* row = &s.values[r * n];
-    const int col = Position(row[x], xs, width);
-    if (col < 0 || col >= width) continue;
-    for (std::size_t i = 0; i < ys.size(); ++i) {
-      const int up = Position(row[ys[i]], vs, height);
-      if (up < 0 || up >= height) continue;
-      grid[static_cast<std::size_t>(height - 1 - up)][static_cast<std::size_t>(col)] =
-          kPlotChars[i];
-    }
-  }
+  return grid;
+}
+
+// Prints an XY page: the vertical scale's value left of each grid line, then
+// the X scale under the plot, each value ending under its grid column; one
+// that would touch the value before it is left out.
+void XyPage(std::string& out, const std::vector<std::string>& grid, const Scale& xs,
+            const Scale& vs) {
+  const int height = static_cast<int>(grid.size());
+  const int width = static_cast<int>(grid.front().size());
   for (int r = 0; r < height; ++r) {
     std::string line;
     int division = -1;
@@ -217,8 +221,6 @@ void XyPlot(std::string& out, const RunInfo& run, const PlotInfo& p, const Sampl
     }
     Line(out, line + "  " + grid[static_cast<std::size_t>(r)]);
   }
-  // The X scale: each value ends under its grid column; one that would touch
-  // the value before it is left out.
   std::string labels(kMargin + static_cast<std::size_t>(width), ' ');
   std::size_t free_from = 0;
   for (int i = 0; i <= kDivisions; ++i) {
@@ -229,6 +231,84 @@ void XyPlot(std::string& out, const RunInfo& run, const PlotInfo& p, const Sampl
     free_from = end + 1;
   }
   Line(out, labels);
+}
+
+// PAGE XYPLOT: plotted[1..] (one shared vertical scale) against plotted[0],
+// a later sample drawn over an earlier one; with SHADE every point's column
+// is shaded down (or up) to the zero line first.
+void XyPlot(std::string& out, const RunInfo& run, const PlotInfo& p, const Samples& s) {
+  const std::size_t n = run.sampled.size();
+  const int width = p.width > 0 ? p.width : kXyWidth;
+  const int height = p.height > 0 ? p.height : kXyHeight;
+  const std::size_t x = p.plotted.front();
+  const std::vector<std::size_t> ys(p.plotted.begin() + 1, p.plotted.end());
+  const Extremes xe = Find(run, s, x);
+  const Scale xs = NiceScale(xe.min, xe.max);
+  std::vector<Extremes> ext;
+  for (std::size_t v : ys) ext.push_back(Find(run, s, v));
+  const Scale vs = Joint(ext);
+  out += Heading(run);
+  AxisLine(out, "X", run.sampled[x], xs, xe);
+  for (std::size_t i = 0; i < ys.size(); ++i)
+    Legend(out, kPlotChars[i], run.sampled[ys[i]], vs, ext[i]);
+  out += '\n';
+  std::vector<std::string> grid = XyGrid(width, height);
+  const int zero = height - 1 - std::clamp(Position(0, vs, height), 0, height - 1);
+  // Pass 0 shades, pass 1 marks: no '.' covers a point.
+  for (int pass = p.shade ? 0 : 1; pass < 2; ++pass) {
+    for (std::size_t r = 0; r < s.times.size(); ++r) {
+      const double* row = &s.values[r * n];
+      const int col = Position(row[x], xs, width);
+      if (col < 0 || col >= width) continue;
+      for (std::size_t i = 0; i < ys.size(); ++i) {
+        const int up = Position(row[ys[i]], vs, height);
+        if (up < 0 || up >= height) continue;
+        const int line = height - 1 - up;
+        if (pass == 0) {
+          for (int k = std::min(line, zero); k <= std::max(line, zero); ++k) {
+            char& c = grid[static_cast<std::size_t>(k)][static_cast<std::size_t>(col)];
+            if (c == ' ') c = '.';
+          }
+        } else {
+          grid[static_cast<std::size_t>(line)][static_cast<std::size_t>(col)] = kPlotChars[i];
+        }
+      }
+    }
+  }
+  XyPage(out, grid, xs, vs);
+}
+
+// PAGE CONTOUR: plotted = X, Y, Z. At each sample's (X, Y) the digit of Z's
+// level: Z's scale in 10 equal bands, '0' the lowest, '9' the highest (its
+// upper limit included); a later sample is drawn over an earlier one.
+void ContourPlot(std::string& out, const RunInfo& run, const PlotInfo& p, const Samples& s) {
+  constexpr int kLevels = 10;
+  const std::size_t n = run.sampled.size();
+  const int width = p.width > 0 ? p.width : kXyWidth;
+  const int height = p.height > 0 ? p.height : kXyHeight;
+  const std::size_t x = p.plotted[0], y = p.plotted[1], z = p.plotted[2];
+  const Extremes xe = Find(run, s, x), ye = Find(run, s, y), ze = Find(run, s, z);
+  const Scale xs = NiceScale(xe.min, xe.max), ys = NiceScale(ye.min, ye.max);
+  const Scale zs = NiceScale(ze.min, ze.max);
+  out += Heading(run);
+  AxisLine(out, "X", run.sampled[x], xs, xe);
+  AxisLine(out, "Y", run.sampled[y], ys, ye);
+  Line(out, fmt::format("'0' TO '9' = {}  SCALE {} TO {}  MINIMUM {}  MAXIMUM {}  LEVEL STEP {}",
+                        run.sampled[z], FormatValue(zs.lower), FormatValue(zs.upper),
+                        FormatValue(ze.min), FormatValue(ze.max),
+                        FormatValue((zs.upper - zs.lower) / kLevels)));
+  out += '\n';
+  std::vector<std::string> grid = XyGrid(width, height);
+  for (std::size_t r = 0; r < s.times.size(); ++r) {
+    const double* row = &s.values[r * n];
+    const int col = Position(row[x], xs, width), up = Position(row[y], ys, height);
+    if (col < 0 || col >= width || up < 0 || up >= height || !std::isfinite(row[z])) continue;
+    const double band = std::floor((row[z] - zs.lower) / (zs.upper - zs.lower) * kLevels);
+    const int level = std::clamp(static_cast<int>(band), 0, kLevels - 1);
+    grid[static_cast<std::size_t>(height - 1 - up)][static_cast<std::size_t>(col)] =
+        static_cast<char>('0' + level);
+  }
+  XyPage(out, grid, xs, ys);
 }
 
 // One block of rows per kBlockTimes output times: a TIME line, then a line per
@@ -312,7 +392,9 @@ std::string RenderPlots(const RunInfo& run, const Samples& samples) {
   std::string out;
   for (const PlotInfo& p : run.plots) {
     if (p.plotted.empty()) continue;
-    if (p.xy && p.plotted.size() >= 2 && p.plotted.size() <= kMaxPlotted + 1) {
+    if (p.contour && p.plotted.size() == 3) {
+      ContourPlot(out, run, p, samples);
+    } else if (p.xy && p.plotted.size() >= 2 && p.plotted.size() <= kMaxPlotted + 1) {
       XyPlot(out, run, p, samples);
     } else if (p.plotted.size() <= kMaxPlotted) {
       Plot(out, run, p, samples);

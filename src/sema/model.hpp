@@ -226,9 +226,16 @@ struct OutputSpec {
   std::vector<PrintPlot> prtplt;
   std::vector<std::vector<SymbolId>> output;  ///< one list per CSMP III OUTPUT card
   bool page_group = false;                    ///< PAGE GROUP: one scale per OUTPUT card
-  bool page_xyplot = false;            ///< PAGE XYPLOT: each OUTPUT card against its first variable
-  int page_width = 0;                  ///< PAGE WIDTH=n: print positions of a plot (0: the default)
-  int page_height = 0;                 ///< PAGE HEIGHT=n: lines of an XY plot (0: the default)
+  bool page_xyplot = false;   ///< PAGE XYPLOT: each OUTPUT card against its first variable
+  int page_width = 0;         ///< PAGE WIDTH: print positions of a plot (0: the default)
+  int page_height = 0;        ///< PAGE HEIGHT: lines of an XY plot (0: the default)
+  bool page_shade = false;    ///< PAGE SHADE: fill between the zero line and each point
+  bool page_contour = false;  ///< PAGE CONTOUR: a card X, Y, Z gives Z's level at (X, Y)
+  bool page_merge = false;    ///< PAGE MERGE: OUTPUT cards that fit share one plot
+  bool page_ntab = false;     ///< PAGE NTAB: no values printed beside a plot against TIME
+  /// PAGE XYPLOT, X, Y...: the names after XYPLOT, one more XY plot (docs/output.md §2a).
+  std::vector<SymbolId> page_xy_names;
+  SourceLoc page_xy_loc;               ///< the first of those names
   std::vector<SourceLoc> output_locs;  ///< the card of each list in `output`
   std::vector<SymbolId> range;
   std::vector<std::string> labels;  ///< LABEL texts, the heading of the plot pages

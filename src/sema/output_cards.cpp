@@ -23,11 +23,16 @@ constexpr std::size_t kMaxLabels = 5;  // CSMP III: up to 5 LABELs, 120 characte
 constexpr std::size_t kMaxLabelLength = 120;
 constexpr std::size_t kMaxOutputNames = 55;  // CSMP III: up to 55 variables per OUTPUT
 constexpr int kMinPageSize = 11, kMaxPageSize = 101;
+// A size with a decimal point is inches: a line printer prints 10 characters
+// and 6 lines to the inch (docs/output.md §2a).
+constexpr double kColumnsPerInch = 10, kLinesPerInch = 6;
+constexpr int kMaxInchesWhole = 10;  // WIDTH=7 is inches too: no plot is under 11 positions
 
 /// What one PRTPLT argument is: empty (a missing limit), a number, or a name.
 struct Argument {
   enum class Kind { kEmpty, kNumber, kName, kOther } kind = Kind::kOther;
   double number = 0;
+  bool integer = false;  ///< a number written without '.' or exponent
   const ast::Identifier* name = nullptr;
 };
 
@@ -40,6 +45,7 @@ Argument Classify(const ast::Expression& e) {
   } else if (const auto* n = boost::get<ast::Number>(&v)) {
     a.kind = Argument::Kind::kNumber;
     a.number = n->value;
+    a.integer = n->integer;
   } else if (const auto* id = boost::get<ast::Identifier>(&v)) {
     a.kind = Argument::Kind::kName;
     a.name = id;
@@ -48,9 +54,17 @@ Argument Classify(const ast::Expression& e) {
     if (m != nullptr) {
       a.kind = Argument::Kind::kNumber;
       a.number = u->get().op == ast::OpCode::kNeg ? -m->value : m->value;
+      a.integer = m->integer;
     }
   }
   return a;
+}
+
+// 4.0 as a deck writes it (fmt alone gives "4").
+std::string FormatInches(double v) {
+  std::string t = fmt::format("{}", v);
+  if (t.find_first_of(".e") == std::string::npos) t += ".0";
+  return t;
 }
 
 template <typename T>
@@ -74,7 +88,10 @@ void OutputCards::Replace(Kind k) {
       break;
     case kPage:
       spec_.page_group = spec_.page_xyplot = false;
+      spec_.page_shade = spec_.page_contour = spec_.page_merge = spec_.page_ntab = false;
       spec_.page_width = spec_.page_height = 0;
+      spec_.page_xy_names.clear();
+      spec_.page_xy_loc = SourceLoc{};
       break;
     case kRange:
       spec_.range.clear();
@@ -150,8 +167,7 @@ bool OutputCards::Card(const ast::Statement& st) {
       continue;
     }
     if (SymbolId id = Known(card, item.name.name, loc); id != kNoSymbol) {
-      if (id == kTimeSymbol && l->keyword == Keyword::kOutput) continue;  // the axis
-      AddOnce(ids, id);
+      AddOnce(ids, id);  // TIME stays: with PAGE XYPLOT it can be the axis across the page
     }
   }
   if (l->keyword == Keyword::kRange) {
@@ -261,52 +277,109 @@ void OutputCards::Label(const ast::TextStatement& t, SourceLoc loc) {
   spec_.labels.push_back(std::move(text));
 }
 
-/// PAGE GROUP, XYPLOT, WIDTH=n and HEIGHT=n are read; SHADE, CONTOUR, MERGE
-/// and NTAB are named but not supported yet.
+/// The flag a PAGE option without a value sets; nullptr for another name.
+bool* OutputCards::PageFlag(const std::string& name) {
+  if (name == "GROUP") return &spec_.page_group;
+  if (name == "XYPLOT") return &spec_.page_xyplot;
+  if (name == "SHADE") return &spec_.page_shade;
+  if (name == "CONTOUR") return &spec_.page_contour;
+  if (name == "MERGE") return &spec_.page_merge;
+  if (name == "NTAB") return &spec_.page_ntab;
+  return nullptr;
+}
+
+/// PAGE options (GROUP, XYPLOT, SHADE, CONTOUR, MERGE, NTAB, WIDTH=, HEIGHT=);
+/// names of variables after XYPLOT, as in CSMP III decks' PAGE XYPLOT,C,CIN,
+/// are one more XY plot, the first name across the page.
 void OutputCards::Page(const ast::OptionStatement& o, SourceLoc card) {
   Replace(kPage);
+  bool after_xyplot = false;
   for (const ast::OptionItem& item : o.items) {
     SourceLoc loc = item.loc.valid() ? item.loc : card;
     const std::string& name = item.name.name;
     if (name == "WIDTH" || name == "HEIGHT") {
       PageSize(item, loc, name == "WIDTH" ? spec_.page_width : spec_.page_height);
-    } else if (name != "GROUP" && name != "XYPLOT") {
-      if (name == "SHADE" || name == "CONTOUR" || name == "MERGE" || name == "NTAB") {
-        ctx_.diag.Error(loc, "not supported yet: PAGE " + name);
-        continue;
+    } else if (bool* flag = PageFlag(name)) {
+      if (item.value) {
+        ctx_.diag.Error(loc, fmt::format("PAGE {} takes no value", name));
+      } else {
+        *flag = true;
+        after_xyplot = after_xyplot || name == "XYPLOT";
       }
-      Diagnostic& d = ctx_.diag.Error(
-          loc, fmt::format("unknown PAGE option '{}'; expected GROUP, XYPLOT, WIDTH=n or HEIGHT=n",
-                           name));
-      Context::SuggestName(d, loc, name, {"GROUP", "XYPLOT", "WIDTH", "HEIGHT"});
-    } else if (item.value) {
-      ctx_.diag.Error(loc, fmt::format("PAGE {} takes no value", name));
+    } else if (SymbolId id = ctx_.Lookup(name); after_xyplot && !item.value && id != kNoSymbol &&
+                                                ctx_.model.symbols[id].kind != SymbolKind::kUnset) {
+      if (spec_.page_xy_names.empty()) spec_.page_xy_loc = loc;
+      AddOnce(spec_.page_xy_names, id);
     } else {
-      (name == "GROUP" ? spec_.page_group : spec_.page_xyplot) = true;
+      Diagnostic& d = ctx_.diag.Error(
+          loc, fmt::format("unknown PAGE option '{}'; expected GROUP, XYPLOT, SHADE, CONTOUR, "
+                           "MERGE, NTAB, WIDTH=w, HEIGHT=h or, after XYPLOT, variable names",
+                           name));
+      std::vector<std::string> known = {"GROUP", "XYPLOT", "SHADE", "CONTOUR",
+                                        "MERGE", "NTAB",   "WIDTH", "HEIGHT"};
+      if (after_xyplot) {
+        std::vector<std::string> names = ctx_.KnownNames();
+        known.insert(known.end(), names.begin(), names.end());
+      }
+      Context::SuggestName(d, loc, name, known);
     }
   }
 }
 
-/// WIDTH=n / HEIGHT=n: a whole number of print positions or lines, 11 to 101.
+/// WIDTH= / HEIGHT=: inches when written with a decimal point or as a whole
+/// number up to 10 (CSMP III), else a whole number of print positions or lines
+/// from 11 to 101 (csmp's own form). Inches outside those limits are drawn at
+/// the nearest limit, with a warning.
 void OutputCards::PageSize(const ast::OptionItem& item, SourceLoc loc, int& size) {
+  const bool width = item.name.name == "WIDTH";
+  const char* unit = width ? "print positions" : "lines";
   Argument a = item.value ? Classify(*item.value) : Argument{};
-  if (a.kind != Argument::Kind::kNumber || a.number != std::floor(a.number) ||
-      a.number < kMinPageSize || a.number > kMaxPageSize) {
-    ctx_.diag.Error(loc, fmt::format("PAGE {} needs a whole number from {} to {}: {}=n",
-                                     item.name.name, kMinPageSize, kMaxPageSize, item.name.name));
+  const bool number = a.kind == Argument::Kind::kNumber && std::isfinite(a.number) && a.number > 0;
+  if (number && a.integer && a.number >= kMinPageSize && a.number <= kMaxPageSize) {
+    size = static_cast<int>(a.number);
     return;
   }
-  size = static_cast<int>(a.number);
+  if (!number || (a.integer && a.number > kMaxInchesWhole)) {
+    ctx_.diag.Error(loc, fmt::format("PAGE {0} needs a size: inches ({0}={1}, {2} {3} to the "
+                                     "inch) or a whole number of {3} from {4} to {5}",
+                                     item.name.name, width ? "7.0" : "4.0",
+                                     width ? kColumnsPerInch : kLinesPerInch, unit, kMinPageSize,
+                                     kMaxPageSize));
+    return;
+  }
+  const double per_inch = width ? kColumnsPerInch : kLinesPerInch;
+  const double wanted = std::round(a.number * per_inch);
+  size = static_cast<int>(std::clamp(wanted, double(kMinPageSize), double(kMaxPageSize)));
+  if (wanted != size)
+    ctx_.diag.Warning(loc, fmt::format("PAGE {}={} inches is {} {}; the plot is drawn {} {} "
+                                       "(the limits are {} to {})",
+                                       item.name.name, FormatInches(a.number), wanted, unit, size,
+                                       unit, kMinPageSize, kMaxPageSize));
 }
 
+/// Checks of the whole block: with XYPLOT an OUTPUT list needs an axis and a
+/// variable against it, with CONTOUR three variables; a list that does not
+/// fit is drawn in the usual way, with a warning.
 void OutputCards::EndBlock() {
-  if (!spec_.page_xyplot || !(replaced_[kPage] || replaced_[kOutput])) return;
-  for (std::size_t i = 0; i < spec_.output.size(); ++i) {
-    if (spec_.output[i].size() >= 2) continue;
-    SourceLoc loc = i < spec_.output_locs.size() ? spec_.output_locs[i] : SourceLoc{};
-    ctx_.diag.Error(loc,
-                    "with PAGE XYPLOT an OUTPUT card needs 2 or more variables: the first is "
-                    "plotted across the page, the others against it");
+  if (!(replaced_[kPage] || replaced_[kOutput])) return;
+  std::vector<std::pair<const std::vector<SymbolId>*, SourceLoc>> lists;
+  for (std::size_t i = 0; i < spec_.output.size(); ++i)
+    lists.emplace_back(&spec_.output[i],
+                       i < spec_.output_locs.size() ? spec_.output_locs[i] : SourceLoc{});
+  if (!spec_.page_xy_names.empty()) lists.emplace_back(&spec_.page_xy_names, spec_.page_xy_loc);
+  for (const auto& [ids, loc] : lists) {
+    const std::size_t n = ids->size();
+    if (spec_.page_contour && n != 3) {
+      ctx_.diag.Warning(loc, fmt::format("PAGE CONTOUR draws the levels of Z over X and Y from a "
+                                         "list X, Y, Z; this list of {} variable{} is drawn as "
+                                         "without CONTOUR",
+                                         n, n == 1 ? "" : "s"));
+    } else if (spec_.page_xyplot && !spec_.page_contour && n == 1) {
+      ctx_.diag.Warning(loc,
+                        "with PAGE XYPLOT the first variable of a list goes across the page and "
+                        "the others are plotted against it; a single variable is plotted "
+                        "against TIME instead");
+    }
   }
 }
 

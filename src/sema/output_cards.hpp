@@ -16,7 +16,7 @@ class OutputCards {
 
   /// Starts an END block: the next card of each kind replaces the list in force.
   void NewBlock() { replaced_.fill(false); }
-  /// After the block's last card: checks that need the whole block (PAGE XYPLOT).
+  /// After the block's last card: checks that need the whole block (XYPLOT, CONTOUR).
   void EndBlock();
   /// Reads the card if it is an output card; returns false if it is not one.
   bool Card(const ast::Statement& st);
@@ -31,6 +31,7 @@ class OutputCards {
   SymbolId Element(const std::string& name, const std::vector<ast::Expression>& args,
                    SourceLoc loc);
   void Page(const ast::OptionStatement& o, SourceLoc card);
+  bool* PageFlag(const std::string& name);
   void PageSize(const ast::OptionItem& item, SourceLoc loc, int& size);
   void Label(const ast::TextStatement& t, SourceLoc loc);
 

@@ -50,7 +50,13 @@ E = {
                      [(6, 7, "'RATE' is defined here")])],
   'data_after_end': [(5, 7, 'error', "'Q' is first given a value after END; run 1 has no value for it", [])],
   'page_unknown_option': [(5, 6, 'error', "unknown PAGE option 'XYPLT'; expected GROUP, XYPLOT, "
-                           "WIDTH=n or HEIGHT=n", [(5, 6, "did you mean 'XYPLOT'?")])],
+                           "SHADE, CONTOUR, MERGE, NTAB, WIDTH=w, HEIGHT=h or, after XYPLOT, "
+                           "variable names", [(5, 6, "did you mean 'XYPLOT'?")])],
+  'page_drawn_differently': [(7, 14, 'warning', 'PAGE HEIGHT=1.0 inches is 6 lines; the plot is '
+                              'drawn 11 lines (the limits are 11 to 101)', []),
+                             (6, 1, 'warning', 'with PAGE XYPLOT the first variable of a list goes '
+                              'across the page and the others are plotted against it; a single '
+                              'variable is plotted against TIME instead', [])],
   'debug_in_initial': [(3, 4, 'error', 'CALL DEBUG belongs in DYNAMIC, not INITIAL: it dumps the '
                         'variables at the integration steps', [])],
   'subscript_bounds': [(4, 10, 'error', "subscript 4 is outside the bounds of 'A', 1 to 3",
@@ -151,7 +157,7 @@ E = {
   'rerun_dynamic': [(3, 9, 'error', 'CALL RERUN can only be used in TERMINAL', [])],
 }
 EXIT = {'store_out_of_bounds': 1, 'terminal_store_bounds': 1,
-        'implicit_initial_fails': 1}  # the others: deck errors, exit 65
+        'implicit_initial_fails': 1, 'page_drawn_differently': 0}  # the others: deck errors, exit 65
 
 
 def card_lines(cards, line, col):

@@ -72,7 +72,7 @@ TEST_F(OutputTest, StaysInForceUntilReplacedOrReset) {
 TEST_F(OutputTest, UnknownNamesAndBadScales) {
   Analyze(std::string(kModel) +
           "PRTPLT XX, X(Y4), Z(4.0,3.0), W(1.0,2.0,3.0), Y1(Y2,1.0), Y2(X+1.0)\n"
-          "RANGE Y33\nOUTPUT ZZ\nPAGE XYPLOT, SHADE\nEND\n");
+          "RANGE Y33\nOUTPUT ZZ\nPAGE XYPLOT, SHADE, ZZ\nEND\n");
   EXPECT_FALSE(model_);
   EXPECT_EQ(Messages(),
             (Lines{"deck.csmp:8:8: error: PRTPLT names unknown variable 'XX'",
@@ -87,11 +87,14 @@ TEST_F(OutputTest, UnknownNamesAndBadScales) {
                    "number, a printed variable a name",
                    "deck.csmp:9:7: error: RANGE names unknown variable 'Y33'",
                    "deck.csmp:10:8: error: OUTPUT names unknown variable 'ZZ'",
-                   "deck.csmp:11:14: error: not supported yet: PAGE SHADE"}));
+                   "deck.csmp:11:21: error: unknown PAGE option 'ZZ'; expected GROUP, XYPLOT, "
+                   "SHADE, CONTOUR, MERGE, NTAB, WIDTH=w, HEIGHT=h or, after XYPLOT, variable "
+                   "names"}));
   const std::string all = Diagnostics();
   for (const char* note :
        {"deck.csmp:8:8: note: did you mean 'X'?", "deck.csmp:8:14: note: did you mean 'Y1'?",
-        "deck.csmp:9:7: note: did you mean 'Y3'?", "deck.csmp:10:8: note: did you mean 'Z'?"})
+        "deck.csmp:9:7: note: did you mean 'Y3'?", "deck.csmp:10:8: note: did you mean 'Z'?",
+        "deck.csmp:11:21: note: did you mean 'Z'?"})
     EXPECT_NE(all.find(note), std::string::npos) << note << "\n" << all;
 }
 
@@ -115,27 +118,88 @@ TEST_F(OutputTest, PageOptionsXyplotWidthHeightGroup) {
 }
 
 TEST_F(OutputTest, BadPageOptions) {
-  Analyze(std::string(kModel) + "PAGE WIDTH=5, HEIGHT, XYPLOT=1, CONTUR, MERGE, WIDTH=40.5\n" +
+  Analyze(std::string(kModel) + "PAGE WIDTH=0, HEIGHT, XYPLOT=1, CONTUR, X, WIDTH=400\n" +
           "END\n");
   EXPECT_FALSE(model_);
+  const std::string width_size =
+      "PAGE WIDTH needs a size: inches (WIDTH=7.0, 10 print positions to the inch) or a whole "
+      "number of print positions from 11 to 101";
+  const std::string unknown =
+      "'; expected GROUP, XYPLOT, SHADE, CONTOUR, MERGE, NTAB, WIDTH=w, HEIGHT=h or, after "
+      "XYPLOT, variable names";
   EXPECT_EQ(Messages(),
-            (Lines{"deck.csmp:8:6: error: PAGE WIDTH needs a whole number from 11 to 101: WIDTH=n",
-                   "deck.csmp:8:15: error: PAGE HEIGHT needs a whole number from 11 to 101: "
-                   "HEIGHT=n",
+            (Lines{"deck.csmp:8:6: error: " + width_size,
+                   "deck.csmp:8:15: error: PAGE HEIGHT needs a size: inches (HEIGHT=4.0, 6 lines "
+                   "to the inch) or a whole number of lines from 11 to 101",
                    "deck.csmp:8:23: error: PAGE XYPLOT takes no value",
-                   "deck.csmp:8:33: error: unknown PAGE option 'CONTUR'; expected GROUP, XYPLOT, "
-                   "WIDTH=n or HEIGHT=n",
-                   "deck.csmp:8:41: error: not supported yet: PAGE MERGE",
-                   "deck.csmp:8:48: error: PAGE WIDTH needs a whole number from 11 to 101: "
-                   "WIDTH=n"}));
+                   "deck.csmp:8:33: error: unknown PAGE option 'CONTUR" + unknown,
+                   // X is a variable, but XYPLOT=1 was refused: no names follow it
+                   "deck.csmp:8:41: error: unknown PAGE option 'X" + unknown,
+                   "deck.csmp:8:44: error: " + width_size}));
+  EXPECT_NE(Diagnostics().find("deck.csmp:8:33: note: did you mean 'CONTOUR'?"), std::string::npos)
+      << Diagnostics();
 }
 
-TEST_F(OutputTest, XyplotNeedsTwoVariablesOnEachOutputCard) {
+// CSMP III decks write the sizes in inches: 10 print positions and 6 lines to
+// the inch. A whole number from 11 to 101 stays positions (lines); one up to
+// 10 is inches too; inches outside 11..101 positions are drawn at the limit.
+TEST_F(OutputTest, PageSizesInInches) {
+  Analyze(std::string(kModel) + "OUTPUT X, Y1\nPAGE XYPLOT, HEIGHT=4.0, WIDTH=7.0\nEND\n" +
+          "PAGE WIDTH=7, HEIGHT=61\nEND\nPAGE HEIGHT=1.0, WIDTH=12.5\nEND\n");
+  ASSERT_TRUE(model_) << Diagnostics();
+  EXPECT_EQ(model_->runs[0].output.page_height, 24);
+  EXPECT_EQ(model_->runs[0].output.page_width, 70);
+  EXPECT_EQ(model_->runs[1].output.page_width, 70);
+  EXPECT_EQ(model_->runs[1].output.page_height, 61);
+  EXPECT_EQ(model_->runs[2].output.page_height, 11);
+  EXPECT_EQ(model_->runs[2].output.page_width, 101);
+  EXPECT_EQ(Messages(),
+            (Lines{"deck.csmp:13:6: warning: PAGE HEIGHT=1.0 inches is 6 lines; the plot is drawn "
+                   "11 lines (the limits are 11 to 101)",
+                   "deck.csmp:13:18: warning: PAGE WIDTH=12.5 inches is 125 print positions; the "
+                   "plot is drawn 101 print positions (the limits are 11 to 101)"}));
+}
+
+// PAGE XYPLOT,C,CIN: the names after XYPLOT are kept (one more XY plot); TIME
+// on an OUTPUT card is kept too, so OUTPUT TIME, Y1 is Y1 against TIME.
+TEST_F(OutputTest, XyplotNamesAndTimeOnOutput) {
+  Analyze(std::string(kModel) + "OUTPUT TIME, Y1\nPAGE XYPLOT,X,Y2,GROUP,Y3\nEND\n");
+  ASSERT_TRUE(model_) << Diagnostics();
+  EXPECT_EQ(Diagnostics(), "");
+  const OutputSpec& o = model_->runs[0].output;
+  ASSERT_EQ(o.output.size(), 1u);
+  EXPECT_EQ(o.output[0], (std::vector<SymbolId>{static_cast<SymbolId>(SystemVariable::kTime),
+                                                model_->Find("Y1")}));
+  EXPECT_EQ(o.page_xy_names,
+            (std::vector<SymbolId>{model_->Find("X"), model_->Find("Y2"), model_->Find("Y3")}));
+  EXPECT_EQ(o.page_xy_loc.line, 9u);
+  EXPECT_EQ(o.page_xy_loc.column, 13u);
+  EXPECT_TRUE(o.page_group);
+}
+
+TEST_F(OutputTest, ShadeContourMergeNtab) {
+  Analyze(std::string(kModel) +
+          "OUTPUT X, Y1, Z\nOUTPUT Y2, Y3\nPAGE SHADE, CONTOUR, MERGE, NTAB\nEND\n" +
+          "PAGE NTAB\nEND\n");
+  ASSERT_TRUE(model_) << Diagnostics();
+  const OutputSpec& o = model_->runs[0].output;
+  EXPECT_TRUE(o.page_shade && o.page_contour && o.page_merge && o.page_ntab);
+  EXPECT_FALSE(o.page_xyplot);
+  const OutputSpec& o2 = model_->runs[1].output;
+  EXPECT_TRUE(o2.page_ntab);
+  EXPECT_FALSE(o2.page_shade || o2.page_contour || o2.page_merge);
+  // The second card is not X, Y, Z: drawn against TIME, said once (run 1).
+  EXPECT_EQ(Messages(), (Lines{"deck.csmp:9:1: warning: PAGE CONTOUR draws the levels of Z over X "
+                               "and Y from a list X, Y, Z; this list of 2 variables is drawn as "
+                               "without CONTOUR"}));
+}
+
+TEST_F(OutputTest, XyplotWithOneVariableIsPlottedAgainstTime) {
   Analyze(std::string(kModel) + "OUTPUT X\nOUTPUT Y1, Y2\nPAGE XYPLOT\nEND\n");
-  EXPECT_FALSE(model_);
-  EXPECT_EQ(Messages(), (Lines{"deck.csmp:8:1: error: with PAGE XYPLOT an OUTPUT card needs 2 or "
-                               "more variables: the first is plotted across the page, the others "
-                               "against it"}));
+  ASSERT_TRUE(model_) << Diagnostics();
+  EXPECT_EQ(Messages(), (Lines{"deck.csmp:8:1: warning: with PAGE XYPLOT the first variable of a "
+                               "list goes across the page and the others are plotted against it; "
+                               "a single variable is plotted against TIME instead"}));
 }
 
 TEST_F(OutputTest, AtMostFiveLabelsOf120Characters) {
