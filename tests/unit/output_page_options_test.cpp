@@ -97,10 +97,10 @@ TEST(PageOptions, ContourLevelDigits) {
   p.width = 21;
   p.height = 13;
   run.plots = {p};
-  Samples s = Sampled({0, 1, 2, 3, 4}, {{0, 0, 0},       // column 0, line 12: '0'
-                                        {1, 3, 3.5},     // 5, 3: '3'
-                                        {2.4, 2, 7.2},   // 12, 6: '7'
-                                        {4, 4, 10},      // 20, 0: '9'
+  Samples s = Sampled({0, 1, 2, 3, 4}, {{0, 0, 0},      // column 0, line 12: '0'
+                                        {1, 3, 3.5},    // 5, 3: '3'
+                                        {2.4, 2, 7.2},  // 12, 6: '7'
+                                        {4, 4, 10},     // 20, 0: '9'
                                         {3, 0.4, 5}});  // 15, 11 (12 - 1.2): '5'
   EXPECT_EQ(RenderPlots(run, s),
             "\n"

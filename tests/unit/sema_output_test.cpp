@@ -118,8 +118,7 @@ TEST_F(OutputTest, PageOptionsXyplotWidthHeightGroup) {
 }
 
 TEST_F(OutputTest, BadPageOptions) {
-  Analyze(std::string(kModel) + "PAGE WIDTH=0, HEIGHT, XYPLOT=1, CONTUR, X, WIDTH=400\n" +
-          "END\n");
+  Analyze(std::string(kModel) + "PAGE WIDTH=0, HEIGHT, XYPLOT=1, CONTUR, X, WIDTH=400\n" + "END\n");
   EXPECT_FALSE(model_);
   const std::string width_size =
       "PAGE WIDTH needs a size: inches (WIDTH=7.0, 10 print positions to the inch) or a whole "
