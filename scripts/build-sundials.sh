@@ -38,15 +38,29 @@ fallback() {
   exit 0
 }
 
-# A private deb-src list: the machine's apt configuration is left as it is.
+# A private deb-src list, derived from the machine's own package sources (the same
+# mirrors, suites, components and keys, with Types deb-src), so that a machine with
+# another mirror or a proxy works and no host is written here; the machine's apt
+# configuration is left as it is (apt.conf, with any proxy, still applies).
 mkdir -p "$work/lists/partial" "$work/parts"
-cat >"$work/parts/debian-src.sources" <<'SRC'
-Types: deb-src
-URIs: http://deb.debian.org/debian
-Suites: bookworm bookworm-updates
-Components: main
-Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
-SRC
+eval "$(apt-config shell source_list Dir::Etc::sourcelist/f source_parts Dir::Etc::sourceparts/d)"
+# deb822 stanzas (*.sources): a stanza whose Types include deb is repeated as deb-src.
+for f in "${source_parts:-/etc/apt/sources.list.d/}"*.sources; do
+  [[ -f "$f" ]] || continue
+  awk 'function flush() { if (keep) printf "%s\n", text; text = ""; keep = 0 }
+       /^[[:space:]]*$/ { flush(); next }
+       /^Types:/ { if ($0 ~ /[[:space:]]deb([[:space:]]|$)/) keep = 1; $0 = "Types: deb-src" }
+       { text = text $0 "\n" }
+       END { flush() }' "$f" >"$work/parts/$(basename "$f")"
+done
+# One-line entries (sources.list and *.list): "deb [options] URI suite components".
+{
+  [[ -f "${source_list:-}" ]] && cat "$source_list"
+  for f in "${source_parts:-/etc/apt/sources.list.d/}"*.list; do [[ -f "$f" ]] && cat "$f"; done
+} 2>/dev/null | sed -n 's/^[[:space:]]*deb[[:space:]]/deb-src /p' >"$work/parts/machine.list" || true
+if ! grep -qs . "$work"/parts/*; then
+  fallback "the machine's package sources list no Debian repository to take deb-src from"
+fi
 apt=(apt-get -o Dir::Etc::SourceList=/dev/null -o Dir::Etc::SourceParts="$work/parts"
      -o Dir::State::Lists="$work/lists" -o Debug::NoLocking=1)
 log "fetching Debian's source package sundials=$want"
