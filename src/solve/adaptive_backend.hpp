@@ -25,7 +25,15 @@ struct CallbackData {
   std::string fail_reason;
   std::string solver_message;  ///< the last error message SUNDIALS reported
   double step_end = 0;         ///< ERKStep: where the last accepted step ended
+  /// The solver controls each step's error to this fraction of ABSERR + RELERR*|Y|
+  /// (RKS: kRksToleranceScale, docs/methods.md §1); 1 for the multistep methods.
+  double tolerance_scale = 1.0;
 };
+
+/// RKS's Dormand-Prince pair controls its error to this fraction of CSMP's bound, so
+/// that the error it achieves at the default RELERR/ABSERR is no larger than CSMP III's
+/// own RKS shows in its published listings (docs/methods.md §1).
+constexpr double kRksToleranceScale = 0.05;
 
 /// The SUNDIALS callbacks (C linkage not needed: only their addresses are passed).
 int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);

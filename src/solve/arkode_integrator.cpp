@@ -1,6 +1,6 @@
 // Takes: Settings (METHOD RKS or RKSDP, DELMIN/DELMAX/DELT, per-state RELERR/ABSERR).
 // Gives: an AdaptiveBackend on ARKODE's ERKStep with a fourth-order explicit
-// Runge-Kutta pair (Zonneveld 4(3), see docs/methods.md for why this table).
+// Runge-Kutta pair (Dormand-Prince 5(4), see docs/methods.md for why this table).
 #include <arkode/arkode_erkstep.h>
 
 #include <cstdlib>
@@ -56,7 +56,8 @@ bool ErkBackend::Setup(SUNContext ctx, N_Vector y0) {
   void* m = mem_.get();
   if (!Ok(ERKStepSetErrHandlerFn(m, ErrorCallback, &cb_))) return false;
   if (!Ok(ERKStepSetUserData(m, &cb_)) || !Ok(ERKStepWFtolerances(m, EwtCallback))) return false;
-  if (!Ok(ERKStepSetTableNum(m, ARKODE_ZONNEVELD_5_3_4))) return false;
+  if (!Ok(ERKStepSetTableNum(m, ARKODE_DORMAND_PRINCE_7_4_5))) return false;
+  cb_.tolerance_scale = kRksToleranceScale;
   if (!Ok(ERKStepSetPostprocessStepFn(m, StepDoneCallback))) return false;
   if (!Ok(ERKStepSetMaxNumSteps(m, -1))) return false;  // negative: no mxstep limit
   if (s_.delmin > 0 && !Ok(ERKStepSetMinStep(m, s_.delmin))) return false;

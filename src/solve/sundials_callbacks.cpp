@@ -49,7 +49,7 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   const sunrealtype* yd = N_VGetArrayPointer_Serial(y);
   sunrealtype* wd = N_VGetArrayPointer_Serial(ewt);
   for (size_t i = 0; i < cb.n; ++i) {
-    const double bound = cb.abserr[i] + cb.relerr[i] * std::fabs(yd[i]);
+    const double bound = cb.tolerance_scale * (cb.abserr[i] + cb.relerr[i] * std::fabs(yd[i]));
     if (!(bound > 0) || !std::isfinite(bound)) {
       return Fail(cb, std::nan(""),
                   "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");

@@ -59,7 +59,15 @@ TEST(Fortran, RuntimeErrorNamesTheFortranStatement) {
                        "   16 |       PICK = A(I)\n"),
             std::string::npos)
       << o.err;
-  EXPECT_NE(o.out.find("       1.25000       2.2502       3.0000"), std::string::npos) << o.out;
+  // The rows before it stay: Y = INTGRL(X) = 0.5 + 1.0 + 0.75 = 2.25 at TIME 1.25 by hand,
+  // within the error bounds of the three steps over the jumps of X that no root locates
+  // (each ABSERR + RELERR*|Y| = 1.2E-3), and X = A(3) = 3.
+  const size_t row = o.out.find("       1.25000 ");
+  ASSERT_NE(row, std::string::npos) << o.out;
+  char* end = nullptr;
+  const double y = std::strtod(o.out.c_str() + row + 14, &end);
+  EXPECT_NEAR(y, 2.25, 3.6e-3) << o.out;
+  EXPECT_EQ(std::strtod(end, nullptr), 3.0) << o.out;
 }
 
 TEST(Fortran, StorageFollowsTheOrderOfDefinition) {

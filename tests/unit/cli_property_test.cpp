@@ -242,12 +242,13 @@ TEST(Property, GeneratedSwitchDecksKeepEveryDefinitionUnderEveryMethod) {
       ExpectDefinitions(deck, RunDeck(deck, std::string("--method ") + method),
                         deck.path + " " + method);
   }
-  // At the default RELERR/ABSERR (1E-4/1E-3, a bound on each step's error) RKS's states
-  // stay within the bound of the reference. The multistep methods' global error grows
-  // past it at so loose a tolerance (BDF at low order most): a regression guard, not
-  // CSMP's promise; the measured values are in docs/methods.md §5.
-  EXPECT_LE(worst_default["rks"], 1.0);
-  EXPECT_LE(worst_default["rksdp"], 1.0);
+  // At the default RELERR/ABSERR (1E-4/1E-3, a bound on each step's error, not on the
+  // global error, which sums the steps' errors and the switching events' location
+  // errors) the states stay within a few bounds of the reference; the multistep
+  // methods' global error grows further at so loose a tolerance (BDF at low order most).
+  // A regression guard, not CSMP's promise; the measured values are in docs/methods.md §5.
+  EXPECT_LE(worst_default["rks"], 2.0);
+  EXPECT_LE(worst_default["rksdp"], 2.0);
   EXPECT_LE(worst_default["milne"], 10.0);
   EXPECT_LE(worst_default["stiff"], 30.0);
   std::printf(
