@@ -8,6 +8,7 @@
 // calls into X3's encodings cannot assert on a byte >= 0x80.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -39,6 +40,8 @@ struct ScannedNumber {
   size_t length = 0;  ///< characters taken; 0 if no number starts here
   double value = 0;
   bool integer = false;
+  bool overflow = false;   ///< too large for a double: value is infinite
+  bool underflow = false;  ///< a nonzero literal too small for a double: value is 0
 };
 
 /// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
@@ -64,9 +67,18 @@ inline ScannedNumber ScanNumber(std::string_view s) {
     }
   }
   std::string text(s.substr(0, i));
-  for (char& c : text)
-    if (c == 'D') c = 'E';  // FORTRAN double-precision exponent
-  return {i, std::strtod(text.c_str(), nullptr), !dot && !exponent};
+  bool nonzero = false;
+  for (char& c : text) {
+    if (c == 'D' || c == 'E') {
+      c = 'E';  // FORTRAN double-precision exponent
+      break;
+    }
+    nonzero = nonzero || (c >= '1' && c <= '9');
+  }
+  ScannedNumber n{i, std::strtod(text.c_str(), nullptr), !dot && !exponent};
+  n.overflow = n.value == HUGE_VAL;
+  n.underflow = nonzero && n.value == 0;
+  return n;
 }
 
 template <typename Attribute, typename Value>

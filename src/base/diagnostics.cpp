@@ -63,7 +63,8 @@ const char* SeverityName(Severity s) {
 
 void RenderOne(const Diagnostic& d, const SourceSet& sources, std::string& out) {
   if (!d.loc.valid() || d.loc.file >= sources.size()) {
-    out += fmt::format("csmp: {}: {}\n", SeverityName(d.severity), d.message);
+    out += fmt::format("{}: {}: {}\n", d.subject.empty() ? "csmp" : d.subject,
+                       SeverityName(d.severity), d.message);
     return;
   }
   const SourceFile& file = sources.Get(d.loc.file);

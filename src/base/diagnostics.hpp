@@ -24,6 +24,9 @@ struct Diagnostic {
   /// "in expansion of macro 'M' called here" notes, innermost call first, when
   /// loc lies in an expanded MACRO; rendered after the notes.
   std::vector<Diagnostic> expansion_notes = {};
+  /// Without a position: what the message is about (a file name), shown in place of
+  /// "csmp" ("empty.csmp: error: the deck has no statements").
+  std::string subject = {};
 };
 
 class DiagnosticSink {
@@ -56,7 +59,8 @@ class DiagnosticSink {
 };
 
 /// "path:line:col: error: message", the card with a caret, then the notes.
-/// A diagnostic without a position renders as "csmp: error: message".
+/// A diagnostic without a position renders as "csmp: error: message" (or with its
+/// subject in place of "csmp").
 std::string Render(const Diagnostic& d, const SourceSet& sources);
 
 /// Closest candidate by edit distance, for "did you mean"; empty if none is close.

@@ -20,7 +20,8 @@ std::string ExpandTabs(std::string_view line) {
 }  // namespace
 
 SourceFile::SourceFile(std::string path, std::string_view text) : path_(std::move(path)) {
-  size_t start = 0;
+  // A UTF-8 byte-order mark (editors on Windows write one) is no part of the first card.
+  size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();

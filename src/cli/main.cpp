@@ -10,8 +10,15 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <unistd.h>
 
 #include "cli/exit_codes.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/output_file.hpp"
+#include "cli/overrides.hpp"
 #include "cli/listing.hpp"
 #include "cli/plot_command.hpp"
 #include "cli/progress.hpp"
@@ -19,6 +26,7 @@
 #include "compare/compare.hpp"
 #include "driver/driver.hpp"
 #include "driver/fortran_caller.hpp"
+#include "driver/timer.hpp"
 #include "eval/program.hpp"
 #include "fortran/fortran.hpp"
 #include "output/observer.hpp"
@@ -41,7 +49,7 @@ struct RunArgs {
   std::string output;
   std::vector<std::string> sets;
   std::string method;
-  double relerr = 0, abserr = 0;
+  std::string relerr, abserr;  ///< as given: read like a RELERR/ABSERR card's value
   bool stats = false;
   bool dump_program = false;
   bool listing = false;
@@ -54,8 +62,20 @@ struct RunArgs {
 constexpr int kMaxShownErrors = 50;
 
 void PrintDiagnostics(const DiagnosticSink& diag, const SourceSet& sources) {
+  // In deck order, whichever stage found them (the card reader, the parser and
+  // sema each report in turn); those without a place (the command line) first.
+  std::vector<const Diagnostic*> sorted;
+  for (const Diagnostic& d : diag.diagnostics()) sorted.push_back(&d);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    auto key = [](const Diagnostic* d) {
+      return d->loc.valid() ? std::make_tuple(1u, d->loc.file, d->loc.line, d->loc.column)
+                            : std::make_tuple(0u, 0u, 0u, 0u);
+    };
+    return key(a) < key(b);
+  });
   int errors = 0;
-  for (const Diagnostic& d : diag.diagnostics()) {
+  for (const Diagnostic* p : sorted) {
+    const Diagnostic& d = *p;
     if (d.severity == Severity::kError && ++errors > kMaxShownErrors) continue;
     if (errors > kMaxShownErrors) continue;  // and the warnings after them
     std::cerr << Render(d, sources);
@@ -93,10 +113,16 @@ int LoadModel(const CommonArgs& args, SourceSet& sources, DiagnosticSink& diag,
     std::cerr << "csmp: error: cannot read deck '" << args.deck << "': " << why << "\n";
     return kExitIoError;
   }
-  uint32_t file = sources.Add(SourceFile(args.deck, std::move(*text)));
+  const std::string name = args.deck == "-" ? "<stdin>" : args.deck;
+  uint32_t file = sources.Add(SourceFile(name, std::move(*text)));
   deck::ReaderOptions reader;
   if (args.free_form) reader.last_column = 0;
   deck::CardDeck cards = deck::ReadCards(sources, file, diag, reader);
+  if (cards.statements.empty() && cards.fortran.empty() && !diag.has_errors()) {
+    // Nothing to check: "FINTIM is not set" would be true but beside the point.
+    diag.Error({}, "the deck has no statements").subject = name;
+    return kExitDeckError;
+  }
   ast::Deck ast = parse::ParseDeck(cards, diag);
   sema::Options so;
   so.unset_is_zero = args.allow_unset;
@@ -127,23 +153,6 @@ std::optional<sema::Method> ParseMethod(const std::string& name) {
   return std::nullopt;
 }
 
-int ParseSets(const std::vector<std::string>& sets, std::vector<driver::Override>& out) {
-  for (const std::string& s : sets) {
-    size_t eq = s.find('=');
-    std::string name = s.substr(0, eq);
-    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    char* end = nullptr;
-    double v = 0;
-    if (eq != std::string::npos) v = std::strtod(s.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || name.empty() || end == s.c_str() + eq + 1 || *end != '\0') {
-      std::cerr << "csmp: error: --set expects NAME=VALUE with a number, got '" << s << "'\n";
-      return kExitUsage;
-    }
-    out.push_back({name, v});
-  }
-  return kExitOk;
-}
-
 /// The model's WRITE lines alone, for a stream beside a CSV or JSON table (which
 /// they would corrupt), as the FORTRAN subprograms' records go there too.
 class WriteLines final : public out::Observer {
@@ -158,34 +167,136 @@ class WriteLines final : public out::Observer {
   std::ostream& os_;
 };
 
+// --relerr/--abserr X: a RELERR/ABSERR card's value, for every state. Zero is a value
+// (pure absolute or pure relative control), as on the card.
+bool ReadBound(const char* option, const std::string& text, std::optional<double>& into,
+               DiagnosticSink& diag) {
+  if (text.empty()) return true;
+  double v = 0;
+  std::string why;
+  if (!ReadCardNumber(text, v, why)) {
+    diag.Error({}, fmt::format("{} {}: {}", option, text, why));
+    return false;
+  }
+  if (!why.empty()) diag.Warning({}, fmt::format("{} {}: {}", option, text, why));
+  if (v < 0) {
+    diag.Error({}, fmt::format("{} {}: an error bound must not be negative", option, text));
+    return false;
+  }
+  into = v;
+  return true;
+}
+
+// The checks that need no deck; usage errors are reported before the deck is read.
+bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<SetValue>& sets,
+                  DiagnosticSink& diag) {
+  bool ok = ParseSetValues(args.sets, sets, diag);
+  if (!args.method.empty()) {
+    options.method = ParseMethod(args.method);
+    if (!options.method) {
+      diag.Error({}, fmt::format("unknown --method '{}' (RKS RKSDP MILNE STIFF RKSFX RECT TRAPZ "
+                                 "SIMP ADAMS)",
+                                 args.method));
+      ok = false;
+    }
+  }
+  if (args.listing && args.format != "table") {
+    diag.Error({}, fmt::format("--listing goes with the printed table, not --format {}",
+                               args.format));
+    ok = false;
+  }
+  if (!args.plot.xy.empty() && args.plot.dir.empty()) {
+    diag.Error({}, "--xy goes with --plot DIR");
+    ok = false;
+  }
+  ok = ReadBound("--relerr", args.relerr, options.relerr, diag) && ok;
+  ok = ReadBound("--abserr", args.abserr, options.abserr, diag) && ok;
+  if (options.relerr && options.abserr && *options.relerr == 0 && *options.abserr == 0) {
+    diag.Error({}, "--relerr 0 with --abserr 0 leaves no error bound at all; give one of them "
+                   "a positive value");
+    ok = false;
+  }
+  return ok;
+}
+
+// --xy X,Y: both names must be among the PREPARE (else PRINT) variables of one run.
+bool CheckXyNames(const sema::Model& model, const std::vector<plot::XYRequest>& xy,
+                  DiagnosticSink& diag) {
+  bool ok = true;
+  for (const plot::XYRequest& q : xy) {
+    bool found = std::any_of(model.runs.begin(), model.runs.end(), [&](const sema::RunSpec& r) {
+      const std::vector<sema::SymbolId>& vars = r.output.prepare.empty() ? r.print
+                                                                         : r.output.prepare;
+      auto has = [&](const std::string& n) {
+        return n == model.symbols[model.System(sema::SystemVariable::kTime)].name ||
+               std::any_of(vars.begin(), vars.end(),
+                           [&](sema::SymbolId id) { return model.symbols[id].name == n; });
+      };
+      return has(q.x) && has(q.y);
+    });
+    if (!found) {
+      diag.Error({}, fmt::format("--xy {},{}: no run has both '{}' and '{}' among its PREPARE or "
+                                 "PRINT variables",
+                                 q.x, q.y, q.x, q.y));
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+// An output that is the deck itself (by inode, whatever the spelling) would replace it.
+bool NotTheDeck(const char* what, const std::string& path, const std::string& deck,
+                DiagnosticSink& diag) {
+  std::error_code ec;
+  if (path.empty() || deck == "-" || !std::filesystem::equivalent(path, deck, ec)) return true;
+  diag.Error({}, fmt::format("{} '{}' is the deck itself: csmp will not write over its input",
+                             what, path));
+  return false;
+}
+
+// Everything about the command line that needs the deck, before any run starts.
+int CheckAgainstDeck(const CommonArgs& common, const RunArgs& args, sema::Model& model,
+                     const std::vector<SetValue>& sets, driver::Options& options,
+                     DiagnosticSink& diag) {
+  if (!ApplySetValues(model, sets, options.overrides, diag)) return kExitUsage;
+  if (!driver::CheckTimers(model.runs, options.method, diag)) {
+    // A located error is the deck's; one without a place comes from a --set value.
+    bool from_deck = std::any_of(diag.diagnostics().begin(), diag.diagnostics().end(),
+                                 [](const Diagnostic& d) {
+                                   return d.severity == Severity::kError && d.loc.valid();
+                                 });
+    return from_deck ? kExitDeckError : kExitUsage;
+  }
+  std::optional<std::vector<plot::XYRequest>> xy = ParseXy(args.plot.xy);
+  if (!xy) return kExitUsage;
+  bool ok = CheckXyNames(model, *xy, diag);
+  ok = NotTheDeck("-o", args.output, common.deck, diag) && ok;
+  bool has_prepare = std::any_of(model.runs.begin(), model.runs.end(),
+                                 [](const sema::RunSpec& r) { return !r.output.prepare.empty(); });
+  std::string prepare = PreparePath(args.prepare, args.output, common.deck);
+  if (has_prepare) ok = NotTheDeck("the PREPARE file", prepare, common.deck, diag) && ok;
+  if (!ok) return kExitUsage;
+  std::string why;
+  if (has_prepare && !CanCreateBeside(prepare, why)) {
+    diag.Error({}, fmt::format("cannot write the PREPARE file '{}': {}", prepare, why));
+    return kExitIoError;
+  }
+  return kExitOk;
+}
+
 int Run(const CommonArgs& common, const RunArgs& args) {
   SourceSet sources;
   DiagnosticSink diag;
   std::optional<sema::Model> model;
   driver::Options options;
-  if (int rc = ParseSets(args.sets, options.overrides)) return rc;
-  if (!args.method.empty()) {
-    options.method = ParseMethod(args.method);
-    if (!options.method) {
-      std::cerr << "csmp: error: unknown --method '" << args.method
-                << "' (RKS RKSDP MILNE STIFF RKSFX RECT TRAPZ SIMP ADAMS)\n";
-      return kExitUsage;
-    }
-  }
-  if (args.listing && args.format != "table") {
-    std::cerr << "csmp: error: --listing goes with the printed table, not --format " << args.format
-              << "\n";
+  std::vector<SetValue> sets;
+  if (!CheckOptions(args, options, sets, diag)) {
+    PrintDiagnostics(diag, sources);
     return kExitUsage;
   }
-  if (!args.plot.xy.empty() && args.plot.dir.empty()) {
-    std::cerr << "csmp: error: --xy goes with --plot DIR\n";
-    return kExitUsage;
-  }
-  if (args.relerr > 0) options.relerr = args.relerr;
-  if (args.abserr > 0) options.abserr = args.abserr;
   std::unique_ptr<fortran::Library> library;
   int rc = LoadModel(common, sources, diag, model, &library);
-  if (rc == kExitOk && !driver::CheckOverrides(*model, options.overrides, diag)) rc = kExitUsage;
+  if (rc == kExitOk) rc = CheckAgainstDeck(common, args, *model, sets, options, diag);
   if (rc != kExitOk) {
     PrintDiagnostics(diag, sources);
     return rc;
@@ -199,25 +310,17 @@ int Run(const CommonArgs& common, const RunArgs& args) {
   }
   if (args.dump_program) std::cerr << eval::Disassemble(program, *model);
 
-  // -o FILE is written to FILE.tmp and renamed at the end: never half a file. A
-  // device or pipe (-o /dev/null) is written as it is: a rename would replace it.
-  std::ofstream file;
-  std::string tmp = args.output + ".tmp";
-  std::error_code special;
+  InstallInterruptHandlers(&std::cout);
+  OutputFile file;
   if (!args.output.empty()) {
-    auto st = std::filesystem::status(args.output, special);
-    if (!special && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-      tmp = args.output;
-  }
-  if (!args.output.empty()) {
-    file.open(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      std::cerr << "csmp: error: cannot write '" << args.output << "': " << std::strerror(errno)
-                << "\n";
+    std::string why;
+    if (!file.Open(args.output, why)) {
+      std::cerr << "csmp: error: cannot write '" << args.output << "': " << why << "\n";
       return kExitIoError;
     }
+    if (file.temporary() != args.output) RemoveOnInterrupt(file.temporary());
   }
-  std::ostream& os = args.output.empty() ? std::cout : file;
+  std::ostream& os = args.output.empty() ? std::cout : file.stream();
   if (args.listing) os << TranslatorListing(sources.Get(0), *model);
   std::unique_ptr<out::Observer> writer = args.format == "csv"    ? out::MakeCsvWriter(os)
                                           : args.format == "json" ? out::MakeJsonWriter(os)
@@ -230,8 +333,9 @@ int Run(const CommonArgs& common, const RunArgs& args) {
   bool has_prepare = std::any_of(model->runs.begin(), model->runs.end(),
                                  [](const sema::RunSpec& r) { return !r.output.prepare.empty(); });
   if (has_prepare) {
-    prepare = std::make_unique<out::PrepareWriter>(
-        PreparePath(args.prepare, args.output, common.deck), common.deck);
+    std::string path = PreparePath(args.prepare, args.output, common.deck);
+    prepare = std::make_unique<out::PrepareWriter>(path, common.deck);
+    RemoveOnInterrupt(fmt::format("{}.{}.tmp", path, ::getpid()));  // PrepareWriter's name
     observers.push_back(prepare.get());
   }
   std::unique_ptr<plot::Collector> collector;
@@ -244,7 +348,8 @@ int Run(const CommonArgs& common, const RunArgs& args) {
   std::unique_ptr<ProgressObserver> progress;
   if (ProgressWanted(args.output.empty()))
     progress = std::make_unique<ProgressObserver>(tee, stderr);
-  out::Observer& observer = progress ? static_cast<out::Observer&>(*progress) : tee;
+  out::Observer& shown = progress ? static_cast<out::Observer&>(*progress) : tee;
+  InterruptObserver observer(shown);
   driver::JobResult result = driver::RunAll(*model, program, sources, options, observer, diag);
   os.flush();
   PrintDiagnostics(diag, sources);
@@ -257,10 +362,9 @@ int Run(const CommonArgs& common, const RunArgs& args) {
     }
   }
   if (!args.output.empty()) {
-    file.close();
-    if (!file || (tmp != args.output && std::rename(tmp.c_str(), args.output.c_str()) != 0)) {
-      if (tmp != args.output) std::remove(tmp.c_str());
-      std::cerr << "csmp: error: cannot write '" << args.output << "'\n";
+    std::string why;
+    if (!file.Commit(why)) {
+      std::cerr << "csmp: error: cannot write '" << args.output << "': " << why << "\n";
       return kExitIoError;
     }
   }
@@ -304,10 +408,12 @@ struct CompareArgs {
   compare::Options options;
 };
 
-// `csmp compare EXPECTED ACTUAL`: exit 0 equal, 1 different, 2 unreadable input
-// (diff's convention, so scripts can tell a difference from a broken file).
+// `csmp compare EXPECTED ACTUAL`: exit 0 equal, 1 different; a file that cannot be
+// read is 74 and one that is not a table 65, as for a deck, so that every subcommand
+// shares one table of exit codes (docs/user-guide.md). A script still tells a
+// difference (1) from a broken input (>= 64).
 int Compare(const CompareArgs& args) {
-  constexpr int kSame = 0, kDifferent = 1, kUnreadable = 2;
+  constexpr int kSame = 0, kDifferent = 1;
   SourceSet sources;
   DiagnosticSink diag;
   std::optional<compare::Listing> listings[2];
@@ -317,13 +423,13 @@ int Compare(const CompareArgs& args) {
     std::optional<std::string> text = ReadWholeFile(*paths[k], why);
     if (!text) {
       std::cerr << "csmp: error: cannot read '" << *paths[k] << "': " << why << "\n";
-      return kUnreadable;
+      return kExitIoError;
     }
     uint32_t id = sources.Add(SourceFile(*paths[k], std::move(*text)));
     listings[k] = compare::ReadListing(sources, id, diag);
   }
   PrintDiagnostics(diag, sources);
-  if (!listings[0] || !listings[1]) return kUnreadable;
+  if (!listings[0] || !listings[1]) return kExitDeckError;
   compare::Comparison result = compare::Compare(*listings[0], *listings[1], args.options);
   std::cout << compare::Report(result, args.expected, args.actual);
   return result.equal() ? kSame : kDifferent;
@@ -331,8 +437,28 @@ int Compare(const CompareArgs& args) {
 
 }  // namespace
 
+// CLI11 says "A subcommand is required" for `csmp frob`: name the word instead.
+bool UnknownSubcommand(int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return false;
+  const std::vector<std::string> known = {"run", "check", "compare", "plot"};
+  const std::string word = argv[1];
+  if (std::find(known.begin(), known.end(), word) != known.end()) return false;
+  std::cerr << "csmp: error: unknown subcommand '" << word << "' (run, check, compare, plot)\n";
+  std::string near = ClosestName(word, known);
+  if (!near.empty()) std::cerr << "csmp: note: did you mean '" << near << "'?\n";
+  return true;
+}
+
+constexpr const char* kExitCodes =
+    "exit codes (every subcommand): 0 ok; 1 a run failed numerically (compare: the tables "
+    "differ); 64 bad command line; 65 the input has errors (deck, PREPARE file, table); 69 "
+    "gnuplot missing or failed; 74 a file could not be read or written; 129, 130, 143 stopped "
+    "by SIGHUP, SIGINT, SIGTERM (docs/user-guide.md)";
+
 int Main(int argc, char** argv) {
+  if (UnknownSubcommand(argc, argv)) return kExitUsage;
   CLI::App app{"csmp: runs IBM CSMP (S/360 CSMP, CSMP III) simulation decks"};
+  app.footer(kExitCodes);
   app.require_subcommand(1);
   app.set_version_flag("--version", "csmp 0.1.0");
   CommonArgs common;
@@ -381,7 +507,7 @@ int Main(int argc, char** argv) {
   CLI::App* compare_cmd =
       app.add_subcommand("compare",
                          "compare two printed tables (listing or CSV); exit 0 equal, "
-                         "1 different, 2 unreadable");
+                         "1 different, 65 not a table, 74 unreadable");
   compare_cmd->add_option("expected", cmp.expected, "the expected table")->required();
   compare_cmd->add_option("actual", cmp.actual, "the table to check")->required();
   CLI::Option* digits =

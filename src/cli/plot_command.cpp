@@ -24,6 +24,7 @@ std::string Upper(std::string s) {
 }  // namespace
 
 std::string DeckStem(const std::string& deck) {
+  if (deck == "-") return "stdin";
   std::string name =
       deck.substr(deck.find_last_of('/') == std::string::npos ? 0 : deck.find_last_of('/') + 1);
   std::size_t dot = name.find_last_of('.');
@@ -38,9 +39,9 @@ std::string PreparePath(const std::string& given, const std::string& output,
   return DeckStem(deck) + ".prep";
 }
 
-int DrawPlots(const plot::PlotData& data, const PlotArgs& args) {
+std::optional<std::vector<plot::XYRequest>> ParseXy(const std::vector<std::string>& args) {
   std::vector<plot::XYRequest> xy;
-  for (const std::string& s : args.xy) {
+  for (const std::string& s : args) {
     std::vector<std::string> parts;
     for (std::size_t from = 0;;) {
       std::size_t comma = s.find(',', from);
@@ -53,13 +54,19 @@ int DrawPlots(const plot::PlotData& data, const PlotArgs& args) {
       std::cerr << "csmp: error: --xy expects X,Y (two variable names) or X,Y,EQUAL (the same "
                    "scale on both axes), got '"
                 << s << "'\n";
-      return kExitUsage;
+      return std::nullopt;
     }
     xy.push_back({parts[0], parts[1], equal});
   }
+  return xy;
+}
+
+int DrawPlots(const plot::PlotData& data, const PlotArgs& args) {
+  std::optional<std::vector<plot::XYRequest>> xy = ParseXy(args.xy);
+  if (!xy) return kExitUsage;
   SourceSet sources;
   DiagnosticSink diag;
-  std::vector<plot::Figure> figures = plot::PlanFigures(data, xy, diag);
+  std::vector<plot::Figure> figures = plot::PlanFigures(data, *xy, diag);
   if (diag.has_errors()) {
     Print(diag, sources);
     return kExitUsage;
@@ -79,6 +86,12 @@ int PlotFile(const std::string& file, const PlotArgs& args) {
   }
   SourceSet sources;
   DiagnosticSink diag;
+  // A deck or a table given by mistake: one clear line, not its first odd line.
+  if (text->rfind("# csmp PREPARE file", 0) != 0) {
+    std::cerr << file << ": error: not a PREPARE file (csmp run writes one for a deck with "
+                         "PREPARE cards; its first line is '# csmp PREPARE file ...')\n";
+    return kExitDeckError;
+  }
   uint32_t id = sources.Add(SourceFile(file, std::move(*text)));
   std::optional<plot::PlotData> data = plot::ReadPrepareFile(sources, id, diag);
   Print(diag, sources);

@@ -2,6 +2,7 @@
 // `csmp plot FILE.prep DIR` (docs/output.md §5-6).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ std::string DeckStem(const std::string& deck);
 /// `<deck stem>.prep` in the current folder.
 std::string PreparePath(const std::string& given, const std::string& output,
                         const std::string& deck);
+
+/// The --xy requests, upper-cased; nullopt after a malformed one (printed).
+std::optional<std::vector<plot::XYRequest>> ParseXy(const std::vector<std::string>& args);
 
 /// Draws the figures of `data` into args.dir; prints the errors; returns the exit code.
 int DrawPlots(const plot::PlotData& data, const PlotArgs& args);

@@ -7,11 +7,21 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace csmp::cli {
 
 std::optional<std::string> ReadWholeFile(const std::string& path, std::string& why) {
+  if (path == "-") {  // standard input
+    std::stringstream buf;
+    buf << std::cin.rdbuf();
+    if (std::cin.bad()) {
+      why = "read error";
+      return std::nullopt;
+    }
+    return std::move(buf).str();
+  }
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     why = "it is a directory";

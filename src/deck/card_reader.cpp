@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 
 namespace csmp::deck {
@@ -40,6 +41,47 @@ bool IsListKeyword(const std::string& w) {
   return false;
 }
 
+/// True if s is valid UTF-8 holding at least one non-ASCII character.
+bool IsUtf8(std::string_view s) {
+  bool wide = false;
+  for (size_t i = 0; i < s.size();) {
+    auto u = static_cast<unsigned char>(s[i]);
+    size_t n = u < 0x80 ? 1 : (u >> 5) == 6 ? 2 : (u >> 4) == 14 ? 3 : (u >> 3) == 30 ? 4 : 0;
+    if (n == 0 || i + n > s.size() || (n == 2 && u < 0xC2)) return false;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return false;
+    wide = wide || n > 1;
+    i += n;
+  }
+  return wide;
+}
+
+/// The byte offset of 1-based column `col` (past the end: the size). Columns are
+/// characters in UTF-8 text, bytes otherwise.
+size_t ByteOfColumn(std::string_view s, size_t col, bool utf8) {
+  if (!utf8) return std::min(s.size(), col - 1);
+  size_t chars = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if ((static_cast<unsigned char>(s[i]) >> 6) == 2) continue;  // a continuation byte
+    if (++chars == col) return i;
+  }
+  return s.size();
+}
+
+std::string_view Trimmed(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+/// Columns 73-80 as a sequence field holds them: blank, or one word of letters and
+/// digits ("DECK0010"). Anything else is most likely a statement that ran long.
+bool IsSequenceField(std::string_view s) {
+  for (char c : Trimmed(s))
+    if (!std::isalnum(static_cast<unsigned char>(c))) return false;
+  return true;
+}
+
 class Reader {
  public:
   Reader(const SourceSet& sources, uint32_t file, DiagnosticSink& diag, const ReaderOptions& opt)
@@ -68,21 +110,35 @@ class Reader {
 std::string Reader::Columns(uint32_t line) {
   card_damaged_ = false;
   std::string card(file_.Line(line));
-  if (opt_.last_column > 0 && card.size() > opt_.last_column) {
+  // TITLE and LABEL text may be UTF-8 (a name with an accent): it is printed as
+  // written, and its columns are characters, not bytes.
+  const std::string word = Upper(FirstWord(card));
+  const bool free_text = (word == "TITLE" || word == "LABEL") && IsUtf8(card);
+  const size_t last = opt_.last_column == 0 ? 0 : ByteOfColumn(card, opt_.last_column + 1, free_text);
+  if (opt_.last_column > 0 && card.size() > last) {
     // Columns 73-80 are the sequence field. Text past column 80 is no part of a
     // card at all: say so, since it is most likely a statement that ran long.
-    if (card.size() > 80 && !IsBlank(std::string_view(card).substr(80)))
+    const size_t col81 = ByteOfColumn(card, 81, free_text);
+    if (card.size() > col81 && !IsBlank(std::string_view(card).substr(col81)))
       diag_.Warning({file_id_, line, 81},
                     fmt::format("text beyond column 80 is ignored (CSMP reads columns 1-{})",
                                 opt_.last_column));
-    card.resize(opt_.last_column);
+    std::string_view sequence = std::string_view(card).substr(last, col81 - std::min(col81, last));
+    if (!IsSequenceField(sequence))
+      diag_.Warning({file_id_, line, opt_.last_column + 1},
+                    fmt::format("columns {}-80 hold '{}', which is ignored: CSMP reads a "
+                                "statement from columns 1-{} only (73-80 are the sequence "
+                                "field); continue a long statement with '...'",
+                                opt_.last_column + 1, Trimmed(sequence), opt_.last_column));
+    card.resize(last);
   }
   // One error per run of bad bytes: a UTF-8 character is two to four bytes, and
   // one report (at its first byte) is enough.
   bool in_run = false;
   for (size_t i = 0; i < card.size(); ++i) {
     auto u = static_cast<unsigned char>(card[i]);
-    bool bad = u >= 0x7f || u < 0x20;  // DEL and control bytes too; tabs are already expanded
+    // DEL and control bytes too; tabs are already expanded
+    bool bad = (u >= 0x7f && !(free_text && u >= 0x80)) || u < 0x20;
     if (bad && !in_run)
       diag_.Error({file_id_, line, static_cast<uint32_t>(i + 1)},
                   fmt::format("invalid byte 0x{:02X} in card: CSMP decks are ASCII text", u));

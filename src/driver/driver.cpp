@@ -581,26 +581,6 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
 
 }  // namespace
 
-bool CheckOverrides(const sema::Model& model, const std::vector<Override>& overrides,
-                    DiagnosticSink& diag) {
-  bool ok = true;
-  std::vector<std::string> data_names(std::begin(kTimerNames), std::end(kTimerNames));
-  for (const sema::Symbol& s : model.symbols)
-    if (s.kind == sema::SymbolKind::kData) data_names.push_back(s.name);
-  for (const Override& o : overrides) {
-    if (IsTimerName(o.name)) continue;
-    sema::SymbolId id = model.Find(o.name);
-    if (id >= 0 && model.symbols[id].kind == sema::SymbolKind::kData) continue;
-    ok = false;
-    std::string why = id < 0 ? "is not a name of this deck"
-                             : "is not a PARAM, CONST or INCON value (the model computes it)";
-    Diagnostic& d = diag.Error({}, fmt::format("--set {}: '{}' {}", o.name, o.name, why));
-    std::string near = ClosestName(o.name, data_names);
-    if (!near.empty()) DiagnosticSink::AddNote(d, {}, fmt::format("did you mean '{}'?", near));
-  }
-  return ok;
-}
-
 JobResult RunAll(const sema::Model& model, const eval::Program& program, const SourceSet& sources,
                  const Options& options, out::Observer& observer, DiagnosticSink& diag) {
   JobResult result;

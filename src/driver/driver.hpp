@@ -27,7 +27,9 @@ struct Override {
 class FortranCaller;
 
 struct Options {
-  std::vector<Override> overrides;  ///< --set NAME=VALUE, applied to every run
+  /// --set NAME=VALUE, applied to every run (the CLI has checked the names and also
+  /// written the values into the model's runs: cli/overrides.hpp).
+  std::vector<Override> overrides;
   /// The deck's FORTRAN subprograms, bound to the program (eval::BindExternal);
   /// their runtime errors stop the run and are reported with their position.
   FortranCaller* fortran = nullptr;
@@ -40,10 +42,6 @@ struct JobResult {
   int failed_runs = 0;
   std::vector<solve::Stats> stats;  ///< per run
 };
-
-/// Checks the overrides against the model: unknown or non-data names are errors.
-bool CheckOverrides(const sema::Model& model, const std::vector<Override>& overrides,
-                    DiagnosticSink& diag);
 
 JobResult RunAll(const sema::Model& model, const eval::Program& program, const SourceSet& sources,
                  const Options& options, out::Observer& observer, DiagnosticSink& diag);

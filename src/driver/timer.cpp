@@ -77,6 +77,50 @@ std::string TimerTooLarge(const ResolvedTimer& t, double t0, bool fixed_step) {
   return "";
 }
 
+namespace {
+
+// DELMIN > DELMAX: SUNDIALS stops with "inconsistent step size limits"; say which
+// values clash and where they come from. "" when the limits are consistent.
+std::string StepLimitConflict(const sema::Timer& given, const ResolvedTimer& r) {
+  if (!(r.delmin > r.delmax)) return "";
+  return fmt::format(
+      "TIMER DELMIN {}{} is larger than DELMAX {}{}: the solver needs DELMIN <= DELMAX", r.delmin,
+      given.delmin ? "" : " (its default, FINTIM*1E-7)", r.delmax,
+      given.delmax ? "" : " (its default, the smaller of PRDEL and OUTDEL)");
+}
+
+SourceLoc WhereGiven(const sema::Timer& t, const sema::RunSpec& run) {
+  for (const char* name : {"DELMIN", "DELMAX", "PRDEL", "OUTDEL", "FINTIM"}) {
+    auto it = t.locs.find(name);
+    if (it != t.locs.end() && it->second.valid()) return it->second;
+  }
+  return run.end_loc;
+}
+
+}  // namespace
+
+bool CheckTimers(const std::vector<sema::RunSpec>& runs, std::optional<sema::Method> method,
+                 DiagnosticSink& diag) {
+  std::vector<std::string> reported;
+  for (const sema::RunSpec& run : runs) {
+    const sema::Timer& t = run.timer;
+    // A continued run's defaults depend on where the run before stops: only
+    // values the deck gives both can be checked before it runs.
+    if (run.continues > 0 && !(t.delmin && t.delmax)) continue;
+    if (!t.fintim || !(*t.fintim > 0)) continue;  // sema has reported it
+    std::vector<std::string> ignored;
+    ResolvedTimer r = ResolveTimer(t, ignored);
+    // Under STIFF only a DELMIN the deck gives is enforced (RunExecutor::Run).
+    if (method.value_or(run.method) == sema::Method::kStiff && !t.delmin) r.delmin = 0;
+    std::string why = StepLimitConflict(t, r);
+    if (why.empty() || std::find(reported.begin(), reported.end(), why) != reported.end())
+      continue;
+    reported.push_back(why);
+    diag.Error(WhereGiven(t, run), why);
+  }
+  return reported.empty();
+}
+
 std::vector<double> OutputGrid(double t0, double fintim, double interval) {
   auto n = static_cast<long>(std::llround((fintim - t0) / interval));
   std::vector<double> grid;

@@ -1,9 +1,11 @@
 // TIMER resolution: CSMP's defaults and rounding rules for one run.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.hpp"
 #include "sema/model.hpp"
 
 namespace csmp::driver {
@@ -32,6 +34,13 @@ ResolvedTimer ResolveTimer(const sema::Timer& timer, std::vector<std::string>& a
 /// than a billion steps. Such a deck would fill the memory or run for days; it is
 /// almost always a mistyped exponent.
 std::string TimerTooLarge(const ResolvedTimer& timer, double t0, bool fixed_step);
+
+/// Checks what the solvers would refuse in each run's TIMER values before any run
+/// starts: a DELMIN above DELMAX (either may be its default) is a located error at
+/// the value the deck (or --set) gave. `method` is --method, if given. One error per
+/// distinct problem, however many runs share it; false if there was any.
+bool CheckTimers(const std::vector<sema::RunSpec>& runs, std::optional<sema::Method> method,
+                 DiagnosticSink& diag);
 
 /// t0 + k*interval for k = 0..n with t0 + n*interval == fintim (the last time is fintim
 /// exactly).

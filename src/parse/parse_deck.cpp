@@ -49,10 +49,22 @@ std::string WordBefore(const std::string& s, size_t end) {
   return s.substr(i, j - i);
 }
 
+/// True if the innermost '(' still open before `end` opens an argument list (a name
+/// precedes it), where ',' may come as well as ')'.
+bool InArgumentList(const std::string& s, size_t end) {
+  int depth = 0;
+  for (size_t i = std::min(end, s.size()); i > 0; --i) {
+    if (s[i - 1] == ')') ++depth;
+    if (s[i - 1] == '(' && depth-- == 0) return !WordBefore(s, i - 1).empty();
+  }
+  return false;
+}
+
 void ReportExpectation(const deck::LogicalStatement& st, const grammar::ParseState& state,
                        DiagnosticSink& diag) {
   size_t where = state.Offset(state.where);
   std::string message = "expected " + state.which;
+  if (state.which == "')'" && InArgumentList(st.text, where)) message = "expected ',' or ')'";
   // "expected '=' after 'FINTIM'" says which item is incomplete.
   if (state.which == "'='" || state.which == "'TO'") {
     std::string word = WordBefore(st.text, where);
@@ -96,13 +108,53 @@ int NestingDepth(const std::string& s) {
   return max_depth + chained;
 }
 
+/// TITLE and LABEL carry free text, not numbers.
+bool IsTextStatement(const std::string& s) {
+  size_t b = SkipBlanks(s, 0);
+  auto starts = [&](std::string_view w) {
+    return s.compare(b, w.size(), w) == 0 && (b + w.size() == s.size() || !IsAlnum(s[b + w.size()]));
+  };
+  return starts("TITLE") || starts("LABEL");
+}
+
+// A literal a double cannot hold would run as infinity (or zero) without a word:
+// the grammar keeps its value, this scan says so at the literal. Names are
+// skipped whole (X1E400 is a name), apostrophe strings too.
+void CheckNumberRanges(const deck::LogicalStatement& st, DiagnosticSink& diag) {
+  if (IsTextStatement(st.text)) return;
+  const std::string& s = st.text;
+  for (size_t i = 0; i < s.size();) {
+    if (s[i] == '\'') {
+      size_t close = s.find('\'', i + 1);
+      i = close == std::string::npos ? s.size() : close + 1;
+    } else if (IsAlpha(s[i])) {
+      while (i < s.size() && IsAlnum(s[i])) ++i;
+    } else if (grammar::ScannedNumber n = grammar::ScanNumber(std::string_view(s).substr(i));
+               n.length > 0) {
+      std::string text = st.raw.size() == s.size() ? st.raw.substr(i, n.length) : s.substr(i, n.length);
+      if (n.overflow)
+        diag.Error(st.At(i), fmt::format("number out of range: {} is larger than the largest "
+                                         "double, about 1.8E308",
+                                         text));
+      else if (n.underflow)
+        diag.Warning(st.At(i), fmt::format("number {} is smaller than the smallest double, about "
+                                           "4.9E-324, and reads as 0",
+                                           text));
+      i += n.length;
+    } else {
+      ++i;
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<ast::Statement> ParseStatement(const deck::LogicalStatement& st,
                                              DiagnosticSink& diag) {
   namespace x3 = boost::spirit::x3;
   // The card reader blanks non-ASCII bytes; a statement built elsewhere gets the same rule.
-  for (size_t i = 0; i < st.text.size(); ++i) {
+  // TITLE and LABEL text may be UTF-8 (the card reader has checked it).
+  for (size_t i = 0; i < st.text.size() && !IsTextStatement(st.text); ++i) {
     if (static_cast<unsigned char>(st.text[i]) >= 0x80) {
       diag.Error(st.At(i), "invalid byte in statement: CSMP decks are ASCII text");
       return std::nullopt;
@@ -114,6 +166,7 @@ std::optional<ast::Statement> ParseStatement(const deck::LogicalStatement& st,
                                      kMaxNesting));
     return std::nullopt;
   }
+  CheckNumberRanges(st, diag);
   grammar::ParseState state;
   state.begin = st.text.begin();
   state.locs = &st.locs;

@@ -191,6 +191,9 @@ const char* MethodName(Method m);  ///< "RKS", "TRAPZ", ...
 /// TIMER values as given in the deck (absent ones are defaulted by the driver).
 struct Timer {
   std::optional<double> fintim, delt, prdel, outdel, delmin, delmax;
+  /// Where each given value was set, by CSMP's name ("DELMIN"): a TIMER item, or no
+  /// position for a --set value. Errors about a combination point at its values.
+  std::map<std::string, SourceLoc> locs;
 };
 
 /// FINISH X=value: the run stops where X - value changes sign (a root of the solver).

@@ -83,6 +83,7 @@ class RunBuilder {
     block_start_ = ctx_.model.runs.size();
     print_replaced_ = false;
     prepare_replaced_ = false;
+    titled_in_block_ = false;
     output_cards_.NewBlock();
     std::vector<SourceLoc> locs;
     for (const ast::Statement* st : block.cards) {
@@ -92,7 +93,8 @@ class RunBuilder {
     output_cards_.EndBlock();
     SourceLoc end = block.end.value_or(SourceLoc{});
     CheckTables();
-    if (!state_.timer.fintim && !ctx_.deck_incomplete) {
+    // A TIMER card whose FINTIM was refused has its error: "not set" would repeat it.
+    if (!state_.timer.fintim && !ctx_.deck_incomplete && !fintim_refused_) {
       const std::string& fintim = ctx_.Name(static_cast<SymbolId>(SystemVariable::kFintim));
       ctx_.diag.Error(end, fmt::format("{0} is not set; a TIMER card must give {0}", fintim));
     }
@@ -177,7 +179,11 @@ class RunBuilder {
     } else if (const auto* fin = boost::get<ast::FinishStatement>(&body)) {
       for (const ast::FinishItem& item : fin->items) FinishItem(item, st.loc);
     } else if (const auto* t = boost::get<ast::TextStatement>(&body)) {
-      state_.title = Trim(t->text);
+      // Several TITLE cards before one END: every line is printed, in order.
+      state_.title = titled_in_block_ && !state_.title.empty()
+                         ? state_.title + "\n" + Trim(t->text)
+                         : Trim(t->text);
+      titled_in_block_ = true;
     } else if (const auto* m = boost::get<ast::MethodStatement>(&body)) {
       MethodCard(*m, st.loc);
     } else if (const auto* f = boost::get<ast::FunctionStatement>(&body)) {
@@ -447,6 +453,7 @@ class RunBuilder {
       Context::SuggestName(w, loc, name, names);
       return;
     }
+    fintim_refused_ = fintim_refused_ || slot == &t.fintim;  // until the value is taken
     if (!Single(Keyword::kTimer, item, values, loc)) return;
     if (!item.subscripts.empty()) {
       ctx_.diag.Error(loc, fmt::format("TIMER {} takes no subscript", name));
@@ -457,7 +464,10 @@ class RunBuilder {
       ctx_.diag.Error(loc, fmt::format("TIMER {} must be positive", name));
       return;
     }
+    if (slot == &t.fintim) fintim_refused_ = false;
     *slot = v;
+    for (const auto& [var, s] : kSlots)
+      if (s == slot) t.locs[SystemVariableName(var)] = loc;
   }
 
   void ErrorItem(Keyword k, std::map<SymbolId, double>& into, const ast::DataItem& item,
@@ -577,6 +587,8 @@ class RunBuilder {
   size_t block_start_ = 0;             ///< index of the first run of the block being read
   size_t previous_start_ = 0;          ///< ... and of the block before it
   bool print_replaced_ = false;
+  bool fintim_refused_ = false;
+  bool titled_in_block_ = false;  ///< a TITLE card came in this run block  ///< a TIMER card gave FINTIM a value it refused
   bool prepare_replaced_ = false;
   OutputCards output_cards_{ctx_, state_.output};
   std::set<std::string> reported_tables_;

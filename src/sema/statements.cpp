@@ -722,7 +722,10 @@ class Collector {
       return;
     }
     if (call.args.size() != 2) {
-      ctx_.diag.Error(cloc, fmt::format("'INTGRL' takes 2 arguments, not {}", call.args.size()));
+      // A third argument makes an array integrator (ArrayIntegrator).
+      ctx_.diag.Error(cloc, fmt::format("'INTGRL' takes 2 arguments (IC, RATE), or 3 for an "
+                                        "array integrator (IC, RATE, N), not {}",
+                                        call.args.size()));
       return;
     }
     std::optional<Expr> ic = ConvertExpression(call.args[0], ctx_, eq.ic_uses);

@@ -15,7 +15,7 @@ E = {
   'undefined_name': [(4, 27, 'error', "undefined variable 'THETAD'", [(4, 27, "did you mean 'THETA0'?")])],
   'unknown_statement': [(5, 1, 'error', "unknown statement 'PRNT'", [(5, 1, "did you mean 'PRINT'?")])],
   'missing_operand': [(2, 24, 'error', 'expected expression', [])],
-  'missing_paren': [(2, 16, 'error', "expected ')'", [])],
+  'missing_paren': [(2, 16, 'error', "expected ',' or ')'", [])],
   'algebraic_loop': [(2, 4, 'error', 'algebraic loop in DYNAMIC: A, B',
                       [(2, 4, "'A' (line 2) needs 'B'"), (3, 4, "'B' (line 3) needs 'A'")])],
   'computed_twice': [(3, 4, 'error', "'X' is computed twice in DYNAMIC", [(2, 4, 'first computed here')])],

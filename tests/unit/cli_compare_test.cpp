@@ -1,5 +1,6 @@
 // End to end: `csmp compare` on files under tests/compare and on csmp's own
-// output for the golden decks, with exit codes 0 equal, 1 different, 2 unreadable.
+// output for the golden decks, with exit codes 0 equal, 1 different, 65 not a table, 74 unreadable
+// (the exit codes every subcommand shares, docs/user-guide.md).
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
@@ -28,16 +29,16 @@ TEST(CliCompare, DifferenceExitsOneAndDigitsOption) {
       0);
 }
 
-TEST(CliCompare, UnreadableInputExitsTwoWithLocatedMessage) {
+TEST(CliCompare, UnreadableInputExitsWithLocatedMessage) {
   Outcome o = RunCsmp("compare tests/compare/two_runs.out tests/compare/bad_number.out");
-  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.exit_code, 65);
   EXPECT_EQ(o.out, "");
   EXPECT_EQ(o.err,
             "tests/compare/bad_number.out:5:22: error: '.8825O' is not a number\n"
             "    5 |        .250000       .8825O      -.44125\n"
             "      |                      ^\n");
   Outcome m = RunCsmp("compare tests/compare/no_such_file tests/compare/two_runs.out");
-  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_EQ(m.exit_code, 74);
   EXPECT_EQ(m.err,
             "csmp: error: cannot read 'tests/compare/no_such_file': No such file or "
             "directory\n");

@@ -70,6 +70,32 @@ TEST(Golden, DiagnosticsOfBadDecks) {
   }
 }
 
+// tests/errors/cli/NAME.args holds the arguments of one csmp command line (run from the
+// source folder); NAME.err its exact stderr after an "exit: N" line. A command line
+// refused before any run prints nothing on stdout and leaves no file in /tmp/csmp-cli.
+TEST(Golden, CommandLineErrors) {
+  std::vector<std::string> cases = Cases("tests/errors/cli", ".args");
+  ASSERT_GE(cases.size(), 10u);
+  const std::string dir = std::string(CSMP_SOURCE_DIR) + "/tests/errors/cli/";
+  for (const std::string& name : cases) {
+    std::string args = ReadFile(dir + name + ".args");
+    while (!args.empty() && args.back() == '\n') args.pop_back();
+    std::string expected = ReadFile(dir + name + ".err");
+    ASSERT_FALSE(expected.empty()) << name << ": no .err file";
+    size_t nl = expected.find('\n');
+    int exit_code = std::stoi(expected.substr(expected.find(':') + 1, nl));
+    std::string want = expected.substr(nl + 1);
+    fs::remove_all("/tmp/csmp-cli");
+    Outcome o = RunCsmp(args);
+    EXPECT_EQ(o.exit_code, exit_code) << name;
+    if (exit_code >= 64) {
+      EXPECT_EQ(o.out, "") << name << ": a refused command line prints no table";
+      EXPECT_FALSE(fs::exists("/tmp/csmp-cli")) << name << ": wrote a file";
+    }
+    EXPECT_EQ(o.err, want) << name << ": " << FirstDifference(want, o.err);
+  }
+}
+
 TEST(Cli, UsageErrorsExit64) {
   Outcome o = RunCsmp("run tests/golden/decay.csmp --bogus");
   EXPECT_EQ(o.exit_code, 64);

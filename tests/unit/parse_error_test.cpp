@@ -18,7 +18,7 @@ TEST(ParseError, MissingOperand) {
 
 TEST(ParseError, MissingClosingParenthesis) {
   EXPECT_EQ(ErrorsOf("Y = (A + B"), At("Y = (A + B", 11, "expected ')'"));
-  EXPECT_EQ(ErrorsOf("Y = F(A B)"), At("Y = F(A B)", 9, "expected ')'"));
+  EXPECT_EQ(ErrorsOf("Y = F(A B)"), At("Y = F(A B)", 9, "expected ',' or ')'"));
 }
 
 TEST(ParseError, MissingEqualsNamesTheItem) {
