@@ -92,7 +92,7 @@ std::string StepLimitConflict(const sema::Timer& given, const ResolvedTimer& r) 
 SourceLoc WhereGiven(const sema::Timer& t, const sema::RunSpec& run) {
   for (const char* name : {"DELMIN", "DELMAX", "PRDEL", "OUTDEL", "FINTIM"}) {
     auto it = t.locs.find(name);
-    if (it != t.locs.end() && it->second.valid()) return it->second;
+    if (it != t.locs.end()) return it->second;  // no position: a --set value
   }
   return run.end_loc;
 }

@@ -149,9 +149,38 @@ E = {
   'rerun_terminal': [(4, 9, 'error', 'not supported yet: CALL RERUN (a TERMINAL that starts another '
                       'run)', [])],
   'rerun_dynamic': [(3, 9, 'error', 'CALL RERUN can only be used in TERMINAL', [])],
+  # Issue 11: every bad input located before anything runs.
+  'param_overflow': [(2, 9, 'error', "number out of range: 1.0E400 is larger than the largest double, about 1.8E308", [])],
+  'param_underflow': [(2, 9, 'warning', "number 1.0E-400 is smaller than the smallest double, "
+                       "about 4.9E-324, and reads as 0", [])],
+  'timer_overflow': [(3, 14, 'error', "number out of range: 1.0E400 is larger than the largest double, about 1.8E308", [])],
+  'literal_overflow': [(2, 21, 'error', "number out of range: 1.0E999 is larger than the largest double, about 1.8E308", [])],
+  'incon_overflow_list': [(2, 15, 'error', "number out of range: 2.0D400 is larger than the largest double, about 1.8E308", [])],
+  'delmin_above_delmax': [(3, 19, 'error', "TIMER DELMIN 1 is larger than DELMAX 0.01 (its "
+                           "default, the smaller of PRDEL and OUTDEL): the solver needs "
+                           "DELMIN <= DELMAX", [])],
+  'delmin_above_given_delmax': [(3, 32, 'error', "TIMER DELMIN 0.1 is larger than DELMAX 0.01: "
+                                 "the solver needs DELMIN <= DELMAX", [])],
+  'fintim_zero': [(3, 7, 'error', 'TIMER FINTIM must be positive', [])],
+  'bom_bad_timer': [(3, 7, 'error', 'TIMER FINTIM must be positive', [])],
+  'title_utf8_error': [(4, 19, 'error', 'TIMER PRDEL must be positive', [])],
+  'columns_73_80': [(2, 73, 'warning', "columns 73-80 hold '+ 12.0', which is ignored: CSMP reads "
+                     "a statement from columns 1-72 only (73-80 are the sequence field); continue "
+                     "a long statement with '...'", []),
+                    (3, 21, 'error', "undefined variable 'Q'", [(3, 21, "did you mean 'Z'?")])],
+  'intgrl_one_argument': [(2, 8, 'error', "'INTGRL' takes 2 arguments (IC, RATE), or 3 for an "
+                           "array integrator (IC, RATE, N), not 1", [])],
+  'call_unclosed': [(2, 27, 'error', "expected ',' or ')'", [])],
+  'errors_in_deck_order': [(2, 21, 'error', "undefined variable 'Q'", [(2, 21, "did you mean 'Y'?")]),
+                           (3, 12, 'error', 'expected expression', [])],
+}
+# Decks whose whole expected stderr is one line without a card.
+WHOLE = {
+  'empty': 'tests/errors/empty.csmp: error: the deck has no statements',
+  'only_comments': 'tests/errors/only_comments.csmp: error: the deck has no statements',
 }
 EXIT = {'store_out_of_bounds': 1, 'terminal_store_bounds': 1,
-        'implicit_initial_fails': 1}  # the others: deck errors, exit 65
+        'implicit_initial_fails': 1, 'param_underflow': 0}  # the others: deck errors, exit 65
 
 
 def card_lines(cards, line, col):
@@ -173,3 +202,6 @@ for name, diags in E.items():
       if nl != line:
         out += card_lines(cards, nl, nc)
   open(os.path.join(here, name + '.err'), 'w').write('\n'.join(out) + '\n')
+
+for name, line in WHOLE.items():
+  open(os.path.join(here, name + '.err'), 'w').write(f'exit: 65\n{line}\n')

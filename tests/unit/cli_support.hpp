@@ -35,8 +35,9 @@ inline Outcome RunCsmp(const std::string& args) {
   static int counter = 0;
   std::string base = ::testing::TempDir() + "csmp_e2e_" + std::to_string(::getpid()) + "_" +
                      std::to_string(counter++);
-  std::string cmd = std::string("cd '") + CSMP_SOURCE_DIR + "' && '" + CSMP_BINARY + "' " + args +
-                    " >'" + base + ".out' 2>'" + base + ".err' </dev/null";
+  // stdin is /dev/null unless the arguments redirect it (`run - < deck`): theirs comes later.
+  std::string cmd = std::string("cd '") + CSMP_SOURCE_DIR + "' && '" + CSMP_BINARY +
+                    "' </dev/null " + args + " >'" + base + ".out' 2>'" + base + ".err'";
   int status = std::system(cmd.c_str());
   Outcome o;
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
