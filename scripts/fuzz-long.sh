@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Long fuzzing, not in CI: each libFuzzer target (fuzz_parse, fuzz_analyze) runs for at
+# least CSMP_FUZZ_RUNS (1,000,000) executions with ASan + UBSan, a 1 s limit per input,
+# seeded from tests/fuzz/corpus, tests/errors, tests/golden and models/. The corpora are
+# copies in build-fuzz/ (the repository is never written); crash, leak and timeout inputs
+# go to build-fuzz/NAME-*. Exit status non-zero if a target found anything.
+#
+# Environment: CSMP_JOBS (default 2), CSMP_FUZZ_RUNS, CSMP_BUILD_DIR (default build).
+set -uo pipefail
+cd "$(dirname "$0")/.." || exit 1
+root=$(pwd)
+# shellcheck source=scripts/common.sh
+source scripts/common.sh
+
+jobs=${CSMP_JOBS:-2}
+runs=${CSMP_FUZZ_RUNS:-1000000}
+dir=${CSMP_BUILD_DIR:-build}-fuzz
+
+sanitizer_env
+cxx=$(compiler_arg "$dir" clang++-14) || exit 1
+cmake -S "$root" -B "$dir" -G Ninja "$cxx" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" \
+  -DCSMP_BUILD_TESTS=OFF -DCSMP_FUZZ=ON -DCSMP_SANITIZE=ON || exit 1
+cmake --build "$dir" -j "$jobs" --target fuzz_parse fuzz_analyze || exit 1
+
+seeds=(tests/errors/*.csmp tests/errors/cli/*.csmp tests/golden/*.csmp models/*.csmp models/*/*.csmp)
+rc=0
+for name in fuzz_parse fuzz_analyze; do
+  corpus="$dir/long-corpus-$name"
+  rm -rf "$corpus"
+  mkdir -p "$corpus"
+  [[ -d tests/fuzz/corpus ]] && cp -R tests/fuzz/corpus/. "$corpus/"
+  for f in "${seeds[@]}"; do [[ -f "$f" ]] && cp "$f" "$corpus/$(echo "$f" | tr / _)"; done
+  echo "fuzz-long: $name, $runs executions" >&2
+  if ! "$dir/$name" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$dir/$name-" "$corpus"; then
+    echo "fuzz-long: $name FOUND A PROBLEM (inputs in $dir/$name-*)" >&2
+    rc=1
+  fi
+done
+exit "$rc"
