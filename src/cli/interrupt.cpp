@@ -26,10 +26,10 @@ std::ostream* g_table = nullptr;
 [[noreturn]] void Leave(int sig) {
   for (int i = 0; i < g_path_count.load(); ++i) ::unlink(g_paths[i]);
   char line[160];
-  int n = g_run.load() > 0 ? std::snprintf(line, sizeof line,
-                                           "csmp: interrupted at TIME %.6g (run %d of %d)\n",
-                                           g_time.load(), g_run.load(), g_runs.load())
-                           : std::snprintf(line, sizeof line, "csmp: interrupted\n");
+  int n = g_run.load() > 0
+              ? std::snprintf(line, sizeof line, "csmp: interrupted at TIME %.6g (run %d of %d)\n",
+                              g_time.load(), g_run.load(), g_runs.load())
+              : std::snprintf(line, sizeof line, "csmp: interrupted\n");
   if (n > 0 && ::write(STDERR_FILENO, line, static_cast<size_t>(n)) < 0) {
     // Nothing more can be done about a failed write to stderr.
   }

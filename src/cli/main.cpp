@@ -1,6 +1,9 @@
 // csmp command line: `csmp run DECK`, `csmp check DECK` (see docs/user-guide.md).
 //
 // The only place that prints: tables to stdout (or -o FILE), diagnostics to stderr.
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
@@ -12,14 +15,11 @@
 #include <limits>
 #include <tuple>
 
-#include <fmt/format.h>
-#include <unistd.h>
-
 #include "cli/exit_codes.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/listing.hpp"
 #include "cli/output_file.hpp"
 #include "cli/overrides.hpp"
-#include "cli/listing.hpp"
 #include "cli/plot_command.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_file.hpp"
@@ -201,8 +201,8 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
     }
   }
   if (args.listing && args.format != "table") {
-    diag.Error({}, fmt::format("--listing goes with the printed table, not --format {}",
-                               args.format));
+    diag.Error({},
+               fmt::format("--listing goes with the printed table, not --format {}", args.format));
     ok = false;
   }
   if (!args.plot.xy.empty() && args.plot.dir.empty()) {
@@ -212,8 +212,9 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
   ok = ReadBound("--relerr", args.relerr, options.relerr, diag) && ok;
   ok = ReadBound("--abserr", args.abserr, options.abserr, diag) && ok;
   if (options.relerr && options.abserr && *options.relerr == 0 && *options.abserr == 0) {
-    diag.Error({}, "--relerr 0 with --abserr 0 leaves no error bound at all; give one of them "
-                   "a positive value");
+    diag.Error({},
+               "--relerr 0 with --abserr 0 leaves no error bound at all; give one of them "
+               "a positive value");
     ok = false;
   }
   return ok;
@@ -225,8 +226,8 @@ bool CheckXyNames(const sema::Model& model, const std::vector<plot::XYRequest>& 
   bool ok = true;
   for (const plot::XYRequest& q : xy) {
     bool found = std::any_of(model.runs.begin(), model.runs.end(), [&](const sema::RunSpec& r) {
-      const std::vector<sema::SymbolId>& vars = r.output.prepare.empty() ? r.print
-                                                                         : r.output.prepare;
+      const std::vector<sema::SymbolId>& vars =
+          r.output.prepare.empty() ? r.print : r.output.prepare;
       auto has = [&](const std::string& n) {
         return n == model.symbols[model.System(sema::SystemVariable::kTime)].name ||
                std::any_of(vars.begin(), vars.end(),
@@ -249,8 +250,8 @@ bool NotTheDeck(const char* what, const std::string& path, const std::string& de
                 DiagnosticSink& diag) {
   std::error_code ec;
   if (path.empty() || deck == "-" || !std::filesystem::equivalent(path, deck, ec)) return true;
-  diag.Error({}, fmt::format("{} '{}' is the deck itself: csmp will not write over its input",
-                             what, path));
+  diag.Error({}, fmt::format("{} '{}' is the deck itself: csmp will not write over its input", what,
+                             path));
   return false;
 }
 
@@ -261,10 +262,9 @@ int CheckAgainstDeck(const CommonArgs& common, const RunArgs& args, sema::Model&
   if (!ApplySetValues(model, sets, options.overrides, diag)) return kExitUsage;
   if (!driver::CheckTimers(model.runs, options.method, diag)) {
     // A located error is the deck's; one without a place comes from a --set value.
-    bool from_deck = std::any_of(diag.diagnostics().begin(), diag.diagnostics().end(),
-                                 [](const Diagnostic& d) {
-                                   return d.severity == Severity::kError && d.loc.valid();
-                                 });
+    bool from_deck = std::any_of(
+        diag.diagnostics().begin(), diag.diagnostics().end(),
+        [](const Diagnostic& d) { return d.severity == Severity::kError && d.loc.valid(); });
     return from_deck ? kExitDeckError : kExitUsage;
   }
   std::optional<std::vector<plot::XYRequest>> xy = ParseXy(args.plot.xy);

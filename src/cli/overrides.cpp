@@ -61,8 +61,8 @@ std::optional<sema::SystemVariable> TimerVariable(const sema::Model& m, const st
 std::string WhyNot(const sema::Model& m, const std::string& name) {
   for (sema::SystemVariable v : kTimerVariables) {
     if (name == sema::SystemVariableName(v))
-      return fmt::format("the deck's RENAME card calls {} '{}': --set {}=VALUE", name,
-                         NameOf(m, v), NameOf(m, v));
+      return fmt::format("the deck's RENAME card calls {} '{}': --set {}=VALUE", name, NameOf(m, v),
+                         NameOf(m, v));
   }
   sema::SymbolId id = m.Find(name);
   if (id < 0) {
@@ -76,13 +76,15 @@ std::string WhyNot(const sema::Model& m, const std::string& name) {
       return fmt::format("'{}' is the independent variable; TIMER values are set by their names",
                          name);
     case sema::SymbolKind::kUnset:
-      return fmt::format("'{}' is never given a value: --set changes a PARAM, CONST or INCON "
-                         "value or a TIMER value",
-                         name);
+      return fmt::format(
+          "'{}' is never given a value: --set changes a PARAM, CONST or INCON "
+          "value or a TIMER value",
+          name);
     case sema::SymbolKind::kState:
-      return fmt::format("'{}' is an integrator output (the model computes it); set its initial "
-                         "condition instead",
-                         name);
+      return fmt::format(
+          "'{}' is an integrator output (the model computes it); set its initial "
+          "condition instead",
+          name);
     default:
       return fmt::format("'{}' is not a PARAM, CONST or INCON value (the model computes it)", name);
   }
@@ -105,8 +107,8 @@ void DropSweep(sema::Model& m, sema::SymbolId id) {
   std::vector<sema::RunSpec> kept;
   std::map<int, int> renumber;  // old index -> new index
   for (sema::RunSpec& r : m.runs) {
-    bool same_sweep = !kept.empty() && swept(r) && swept(kept.back()) &&
-                      kept.back().end_loc == r.end_loc;
+    bool same_sweep =
+        !kept.empty() && swept(r) && swept(kept.back()) && kept.back().end_loc == r.end_loc;
     if (same_sweep) {
       renumber[r.index] = kept.back().index;
       continue;
@@ -149,9 +151,10 @@ bool ReadCardNumber(const std::string& text, double& value, std::string& why) {
                       t.substr(at));
     return false;
   }
-  why = n.underflow ? fmt::format("number {} is smaller than the smallest double, about "
-                                  "4.9E-324, and reads as 0",
-                                  t.substr(at))
+  why = n.underflow ? fmt::format(
+                          "number {} is smaller than the smallest double, about "
+                          "4.9E-324, and reads as 0",
+                          t.substr(at))
                     : "";
   value = sign * n.value;
   return true;

@@ -88,8 +88,9 @@ int PlotFile(const std::string& file, const PlotArgs& args) {
   DiagnosticSink diag;
   // A deck or a table given by mistake: one clear line, not its first odd line.
   if (text->rfind("# csmp PREPARE file", 0) != 0) {
-    std::cerr << file << ": error: not a PREPARE file (csmp run writes one for a deck with "
-                         "PREPARE cards; its first line is '# csmp PREPARE file ...')\n";
+    std::cerr << file
+              << ": error: not a PREPARE file (csmp run writes one for a deck with "
+                 "PREPARE cards; its first line is '# csmp PREPARE file ...')\n";
     return kExitDeckError;
   }
   uint32_t id = sources.Add(SourceFile(file, std::move(*text)));

@@ -114,7 +114,8 @@ std::string Reader::Columns(uint32_t line) {
   // written, and its columns are characters, not bytes.
   const std::string word = Upper(FirstWord(card));
   const bool free_text = (word == "TITLE" || word == "LABEL") && IsUtf8(card);
-  const size_t last = opt_.last_column == 0 ? 0 : ByteOfColumn(card, opt_.last_column + 1, free_text);
+  const size_t last =
+      opt_.last_column == 0 ? 0 : ByteOfColumn(card, opt_.last_column + 1, free_text);
   if (opt_.last_column > 0 && card.size() > last) {
     // Columns 73-80 are the sequence field. Text past column 80 is no part of a
     // card at all: say so, since it is most likely a statement that ran long.

@@ -113,8 +113,7 @@ bool CheckTimers(const std::vector<sema::RunSpec>& runs, std::optional<sema::Met
     // Under STIFF only a DELMIN the deck gives is enforced (RunExecutor::Run).
     if (method.value_or(run.method) == sema::Method::kStiff && !t.delmin) r.delmin = 0;
     std::string why = StepLimitConflict(t, r);
-    if (why.empty() || std::find(reported.begin(), reported.end(), why) != reported.end())
-      continue;
+    if (why.empty() || std::find(reported.begin(), reported.end(), why) != reported.end()) continue;
     reported.push_back(why);
     diag.Error(WhereGiven(t, run), why);
   }

@@ -112,7 +112,8 @@ int NestingDepth(const std::string& s) {
 bool IsTextStatement(const std::string& s) {
   size_t b = SkipBlanks(s, 0);
   auto starts = [&](std::string_view w) {
-    return s.compare(b, w.size(), w) == 0 && (b + w.size() == s.size() || !IsAlnum(s[b + w.size()]));
+    return s.compare(b, w.size(), w) == 0 &&
+           (b + w.size() == s.size() || !IsAlnum(s[b + w.size()]));
   };
   return starts("TITLE") || starts("LABEL");
 }
@@ -131,7 +132,8 @@ void CheckNumberRanges(const deck::LogicalStatement& st, DiagnosticSink& diag) {
       while (i < s.size() && IsAlnum(s[i])) ++i;
     } else if (grammar::ScannedNumber n = grammar::ScanNumber(std::string_view(s).substr(i));
                n.length > 0) {
-      std::string text = st.raw.size() == s.size() ? st.raw.substr(i, n.length) : s.substr(i, n.length);
+      std::string text =
+          st.raw.size() == s.size() ? st.raw.substr(i, n.length) : s.substr(i, n.length);
       if (n.overflow)
         diag.Error(st.At(i), fmt::format("number out of range: {} is larger than the largest "
                                          "double, about 1.8E308",

@@ -180,9 +180,8 @@ class RunBuilder {
       for (const ast::FinishItem& item : fin->items) FinishItem(item, st.loc);
     } else if (const auto* t = boost::get<ast::TextStatement>(&body)) {
       // Several TITLE cards before one END: every line is printed, in order.
-      state_.title = titled_in_block_ && !state_.title.empty()
-                         ? state_.title + "\n" + Trim(t->text)
-                         : Trim(t->text);
+      state_.title = titled_in_block_ && !state_.title.empty() ? state_.title + "\n" + Trim(t->text)
+                                                               : Trim(t->text);
       titled_in_block_ = true;
     } else if (const auto* m = boost::get<ast::MethodStatement>(&body)) {
       MethodCard(*m, st.loc);
@@ -588,7 +587,8 @@ class RunBuilder {
   size_t previous_start_ = 0;          ///< ... and of the block before it
   bool print_replaced_ = false;
   bool fintim_refused_ = false;
-  bool titled_in_block_ = false;  ///< a TITLE card came in this run block  ///< a TIMER card gave FINTIM a value it refused
+  bool titled_in_block_ = false;  ///< a TITLE card came in this run block  ///< a TIMER card gave
+                                  ///< FINTIM a value it refused
   bool prepare_replaced_ = false;
   OutputCards output_cards_{ctx_, state_.output};
   std::set<std::string> reported_tables_;

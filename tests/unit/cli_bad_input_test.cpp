@@ -56,15 +56,19 @@ TEST(BadInput, DeckFromStandardInput) {
 }
 
 TEST(BadInput, ByteOrderMarkAndUtf8TitleAccepted) {
-  std::string deck = WriteDeck("utf8", "\xEF\xBB\xBFTITLE D\xC3\xA9" "croissance\n"
-                                       "TITLE SECOND LINE\n"
-                                       "*  Un commentaire accentu\xC3\xA9.\n"
-                                       "   Y = INTGRL(1.0, -Y)\n"
-                                       "TIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n");
+  std::string deck = WriteDeck("utf8",
+                               "\xEF\xBB\xBFTITLE D\xC3\xA9"
+                               "croissance\n"
+                               "TITLE SECOND LINE\n"
+                               "*  Un commentaire accentu\xC3\xA9.\n"
+                               "   Y = INTGRL(1.0, -Y)\n"
+                               "TIMER FINTIM=1.0, PRDEL=0.5\nPRINT Y\nEND\nSTOP\n");
   Outcome o = RunCsmp("run '" + deck + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(o.err, "");
-  size_t first = o.out.find("D\xC3\xA9" "croissance");
+  size_t first = o.out.find(
+      "D\xC3\xA9"
+      "croissance");
   ASSERT_NE(first, std::string::npos) << o.out;
   EXPECT_NE(o.out.find("SECOND LINE", first), std::string::npos) << "every TITLE line, in order";
   fs::remove(deck);
@@ -73,8 +77,9 @@ TEST(BadInput, ByteOrderMarkAndUtf8TitleAccepted) {
 TEST(BadInput, UnderflowWarnsAndRuns) {
   Outcome o = RunCsmp("run tests/golden/decay.csmp --set K=1.0E-400 --format csv");
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_EQ(o.err, "csmp: warning: --set K=1.0E-400: number 1.0E-400 is smaller than the smallest "
-                   "double, about 4.9E-324, and reads as 0\n");
+  EXPECT_EQ(o.err,
+            "csmp: warning: --set K=1.0E-400: number 1.0E-400 is smaller than the smallest "
+            "double, about 4.9E-324, and reads as 0\n");
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path FreshDir(const std::string& name) {
-  fs::path dir = fs::path(::testing::TempDir()) / ("csmp_faults_" + name + std::to_string(::getpid()));
+  fs::path dir =
+      fs::path(::testing::TempDir()) / ("csmp_faults_" + name + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -25,8 +26,9 @@ size_t Entries(const fs::path& dir) {
 }
 
 // A run of several seconds: ten million output rows.
-const char* const kLongRun = "run tests/golden/decay.csmp --format csv --set FINTIM=1.0E4 "
-                             "--set PRDEL=1.0E-3";
+const char* const kLongRun =
+    "run tests/golden/decay.csmp --format csv --set FINTIM=1.0E4 "
+    "--set PRDEL=1.0E-3";
 
 TEST(Faults, FullDeviceIsAnIoError) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
