@@ -390,8 +390,8 @@ int Check(const CommonArgs& common) {
     for (const std::string& name : ComputedNames(*model, eqs)) std::cout << " " << name;
     std::cout << "\n";
   };
-  std::cout << common.deck << ": ok, " << model->runs.size() << " run"
-            << (model->runs.size() == 1 ? "" : "s") << ", " << model->integrators.size()
+  std::cout << (common.deck == "-" ? "<stdin>" : common.deck) << ": ok, " << model->runs.size()
+            << " run" << (model->runs.size() == 1 ? "" : "s") << ", " << model->integrators.size()
             << " integrator" << (model->integrators.size() == 1 ? "" : "s") << "\n";
   list("INITIAL", model->initial);
   list("DYNAMIC", model->dynamic);

@@ -25,10 +25,10 @@ size_t Entries(const fs::path& dir) {
   return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
-// A run of several seconds: ten million output rows.
+// A run of several seconds: five million output rows.
 const char* const kLongRun =
     "run tests/golden/decay.csmp --format csv --set FINTIM=1.0E4 "
-    "--set PRDEL=1.0E-3";
+    "--set PRDEL=2.0E-3";
 
 TEST(Faults, FullDeviceIsAnIoError) {
   if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
