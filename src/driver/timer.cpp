@@ -110,6 +110,7 @@ bool CheckTimers(const std::vector<sema::RunSpec>& runs, std::optional<sema::Met
     if (!t.fintim || !(*t.fintim > 0)) continue;  // sema has reported it
     std::vector<std::string> ignored;
     ResolvedTimer r = ResolveTimer(t, ignored);
+    if (!TimerTooLarge(r, 0, false).empty()) continue;  // the run says that, a clearer cause
     // Under STIFF only a DELMIN the deck gives is enforced (RunExecutor::Run).
     if (method.value_or(run.method) == sema::Method::kStiff && !t.delmin) r.delmin = 0;
     std::string why = StepLimitConflict(t, r);
