@@ -278,7 +278,7 @@ int CheckAgainstDeck(const CommonArgs& common, const RunArgs& args, sema::Model&
   if (!ok) return kExitUsage;
   std::string why;
   if (has_prepare && !CanCreateBeside(prepare, why)) {
-    diag.Error({}, fmt::format("cannot write the PREPARE file '{}': {}", prepare, why));
+    diag.Error({}, fmt::format("cannot write '{}': {}", prepare, why));
     return kExitIoError;
   }
   return kExitOk;

@@ -60,9 +60,14 @@ TEST_F(CardReaderTest, OneStatementPerCard) {
 TEST_F(CardReaderTest, SequenceFieldInColumns73To80IsIgnored) {
   CardDeck deck = Read(Card("      X = 1", "SEQ00010") + "\n" + Card("Y = 2", "...00020") + "\n" +
                        Card("Z = 3", "ABCD;E=F") + "\n");
-  // The "..." and ';' in the sequence field neither continue nor split.
+  // The "..." and ';' in the sequence field neither continue nor split; as they are no
+  // sequence number (letters and digits), each such field is a warning at column 73.
   EXPECT_EQ(Texts(deck), (std::vector<std::string>{"X = 1", "Y = 2", "Z = 3"}));
-  EXPECT_TRUE(sink_.diagnostics().empty()) << Rendered();
+  ASSERT_EQ(sink_.diagnostics().size(), 2u) << Rendered();
+  EXPECT_EQ(sink_.diagnostics()[0].severity, Severity::kWarning);
+  EXPECT_EQ(sink_.diagnostics()[0].loc, Loc(2, 73));
+  EXPECT_EQ(sink_.diagnostics()[1].loc, Loc(3, 73));
+  EXPECT_FALSE(sink_.has_errors());
 }
 
 TEST_F(CardReaderTest, StatementIsCutAtColumn72) {

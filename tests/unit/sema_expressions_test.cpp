@@ -210,7 +210,8 @@ TEST_F(ExpressionTest, IntgrlOutsideDynamic) {
 TEST_F(ExpressionTest, IntgrlArity) {
   Analyze("TIMER FINTIM=1.0\nY = INTGRL(0.0, 1.0, 2.0, 5)\nEND\n");
   EXPECT_EQ(Messages(),
-            (std::vector<std::string>{"deck.csmp:2:5: error: 'INTGRL' takes 2 arguments, not 4"}));
+            (std::vector<std::string>{"deck.csmp:2:5: error: 'INTGRL' takes 2 arguments (IC, "
+                                      "RATE), or 3 for an array integrator (IC, RATE, N), not 4"}));
   // Three arguments are the array integrator, which names arrays.
   Analyze("TIMER FINTIM=1.0\nY = INTGRL(0.0, 1.0, 5)\nEND\n");
   EXPECT_EQ(Messages(), (std::vector<std::string>{

@@ -304,9 +304,8 @@ TEST_F(RunTest, RepeatCountNeedsAList) {
 
 TEST_F(RunTest, TimerTakesOneValue) {
   Analyze("TIMER FINTIM=(1.0, 2.0)\nY = 1.0\nEND\n");
-  EXPECT_EQ(Messages(), (Lines{"deck.csmp:1:7: error: TIMER takes one value for 'FINTIM'",
-                               "deck.csmp:3:1: error: FINTIM is not set; a TIMER card must "
-                               "give FINTIM"}));
+  // One error: "FINTIM is not set" would only repeat it.
+  EXPECT_EQ(Messages(), (Lines{"deck.csmp:1:7: error: TIMER takes one value for 'FINTIM'"}));
 }
 
 TEST_F(RunTest, FinishConditionsAddUpUntilReset) {

@@ -108,8 +108,8 @@ C = {
                          ["csmp: error: cannot write '/tmp/csmp-cli/none/out.txt': No such file "
                           'or directory']),
   'prepare_dir_missing': (f'run {P} --prepare /tmp/csmp-cli/none/p.prep', 74,
-                          ["csmp: error: cannot write the PREPARE file '/tmp/csmp-cli/none/p.prep': "
-                           'No such file or directory']),
+                          ["csmp: error: cannot write '/tmp/csmp-cli/none/p.prep': No such file or "
+                           'directory']),
   'stdin_deck_error': ('run - < tests/errors/fintim_zero.csmp', 65,
                        ['<stdin>:3:7: error: TIMER FINTIM must be positive',
                         '    3 | TIMER FINTIM=0.0', '      |       ^']),
