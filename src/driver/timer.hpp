@@ -1,9 +1,11 @@
 // TIMER resolution: CSMP's defaults and rounding rules for one run.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/diagnostics.hpp"
 #include "sema/model.hpp"
 
 namespace csmp::driver {
@@ -37,6 +39,13 @@ std::string TimerTooLarge(const ResolvedTimer& timer, double t0, bool fixed_step
 /// k*PRDEL = 0.30000000000000004 is 0.3), else v: output times print as the decimal
 /// value in every format, and TIME there is that value.
 double NearestDecimal(double v);
+
+/// Checks what the solvers would refuse in each run's TIMER values before any run
+/// starts: a DELMIN above DELMAX (either may be its default) is a located error at
+/// the value the deck (or --set) gave. `method` is --method, if given. One error per
+/// distinct problem, however many runs share it; false if there was any.
+bool CheckTimers(const std::vector<sema::RunSpec>& runs, std::optional<sema::Method> method,
+                 DiagnosticSink& diag);
 
 /// t0 + k*interval for k = 0..n with t0 + n*interval == fintim (the last time is fintim
 /// exactly), each the NearestDecimal.
