@@ -52,11 +52,11 @@ E = {
   'page_unknown_option': [(5, 6, 'error', "unknown PAGE option 'XYPLT'; expected GROUP, XYPLOT, "
                            "SHADE, CONTOUR, MERGE, NTAB, WIDTH=w, HEIGHT=h or, after XYPLOT, "
                            "variable names", [(5, 6, "did you mean 'XYPLOT'?")])],
-  'page_drawn_differently': [(7, 14, 'warning', 'PAGE HEIGHT=1.0 inches is 6 lines; the plot is '
-                              'drawn 11 lines (the limits are 11 to 101)', []),
-                             (6, 1, 'warning', 'with PAGE XYPLOT the first variable of a list goes '
+  'page_drawn_differently': [(6, 1, 'warning', 'with PAGE XYPLOT the first variable of a list goes '
                               'across the page and the others are plotted against it; a single '
-                              'variable is plotted against TIME instead', [])],
+                              'variable is plotted against TIME instead', []),
+                             (7, 14, 'warning', 'PAGE HEIGHT=1.0 inches is 6 lines; the plot is '
+                              'drawn 11 lines (the limits are 11 to 101)', [])],
   'debug_in_initial': [(3, 4, 'error', 'CALL DEBUG belongs in DYNAMIC, not INITIAL: it dumps the '
                         'variables at the integration steps', [])],
   'subscript_bounds': [(4, 10, 'error', "subscript 4 is outside the bounds of 'A', 1 to 3",

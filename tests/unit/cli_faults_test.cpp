@@ -48,12 +48,20 @@ TEST(Faults, ReadOnlyFolderLeavesNothing) {
   fs::remove_all(dir);
 }
 
-// Starts a long run into dir/out.csv, sends `sig` after a while; returns the exit status.
+// Shell words that wait (up to 20 s) until the run has written rows into its temporary
+// file beside dir/out.csv, so that the signal comes during the run, whatever the load.
+std::string WaitForRows(const fs::path& dir) {
+  return "for i in $(seq 200); do [ -n \"$(find '" + dir.string() +
+         "' -name '.out.csv.*' -size +0 2>/dev/null)\" ] && break; sleep 0.1; done; ";
+}
+
+// Starts a long run into dir/out.csv, sends `sig` once it is writing rows; returns the
+// exit status.
 int StopLongRun(const fs::path& dir, const char* sig, std::string& err) {
   std::string errfile = (dir.parent_path() / (dir.filename().string() + ".err")).string();
   std::string cmd = std::string("cd '") + CSMP_SOURCE_DIR + "' && ('" + CSMP_BINARY + "' " +
                     kLongRun + " -o '" + (dir / "out.csv").string() + "' 2>'" + errfile +
-                    "' & pid=$!; sleep 1; kill -" + sig + " $pid; wait $pid)";
+                    "' & pid=$!; " + WaitForRows(dir) + "kill -" + sig + " $pid; wait $pid)";
   int status = std::system(cmd.c_str());
   err = ReadFile(errfile);
   std::remove(errfile.c_str());
