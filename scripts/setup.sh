@@ -10,6 +10,7 @@ set -euo pipefail
 # Build: compiler, CMake, Ninja and the five libraries (header-only ones included).
 # Test: GoogleTest. Sanitize and fuzz: clang 14 with its runtime (ASan, UBSan,
 # libFuzzer live in libclang-rt-14-dev). Format check: clang-format. Plot: gnuplot.
+# JUnit report schema check (tests/junit.xsd): xmllint from libxml2-utils.
 PACKAGES=(
   cmake
   ninja-build
@@ -25,6 +26,7 @@ PACKAGES=(
   libclang-rt-14-dev
   clang-format
   gnuplot-nox
+  libxml2-utils
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

@@ -16,6 +16,7 @@
 #include "cli/plot_command.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_file.hpp"
+#include "cli/test_command.hpp"
 #include "compare/compare.hpp"
 #include "driver/driver.hpp"
 #include "driver/fortran_caller.hpp"
@@ -394,6 +395,8 @@ int Main(int argc, char** argv) {
       ->excludes(digits);
   compare_cmd->add_option("--atol", cmp.options.atol, "absolute tolerance (also for zeros)")
       ->check(CLI::PositiveNumber);
+  TestArgs test_args;
+  CLI::App* test_cmd = AddTestCommand(app, test_args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -404,6 +407,7 @@ int Main(int argc, char** argv) {
   if (*run_cmd) return Run(common, run);
   if (*compare_cmd) return Compare(cmp);
   if (*plot_cmd) return PlotFile(plot_file, plot_args);
+  if (*test_cmd) return RunTests(test_args, argv[0]);
   return Check(common);
 }
 
