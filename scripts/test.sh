@@ -5,6 +5,8 @@
 #   3. the libFuzzer targets fuzz_parse and fuzz_analyze into build-fuzz/, each run for
 #      CSMP_FUZZ_SECONDS (30) on a copy of tests/fuzz/corpus (fuzz_analyze: plus the decks);
 #   4. a clang-format report (never fails).
+# After step 1, `build/csmp test tests/golden` checks every golden deck that has an expected
+# file beside it (docs/regression.md), with a JUnit report in build/golden-junit.xml.
 # Every step runs even when an earlier one failed, so that one CI run reports everything;
 # the exit status is non-zero if any step failed.
 #
@@ -86,6 +88,21 @@ gcc_suite() {
     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON -DCSMP_BUILD_TESTS=ON -DCSMP_SANITIZE=OFF \
     -DCSMP_FUZZ=OFF || return 1
   run_ctest "$bdir" "g++"
+}
+
+# --- 1b. the golden decks through `csmp test`: the regression tool exercised on every change.
+golden_suite() {
+  if [[ ! -x "$bdir/csmp" ]]; then
+    summary+=("csmp test: no $bdir/csmp (build failed)")
+    return 1
+  fi
+  local out rc
+  out=$(mktemp)
+  "$bdir/csmp" test --jobs "$jobs" --junit "$bdir/golden-junit.xml" tests/golden | tee "$out"
+  rc=${PIPESTATUS[0]}
+  summary+=("csmp test tests/golden: $(grep -E '^[0-9]+ passed, [0-9]+ failed' "$out")")
+  rm -f "$out"
+  return "$rc"
 }
 
 # LeakSanitizer needs ptrace-like access that some containers forbid: probe it once.
@@ -190,6 +207,7 @@ format_report() {
 }
 
 step "g++ -Werror build and ctest" gcc_suite
+step "csmp test tests/golden" golden_suite
 if skipped asan; then
   summary+=("asan: skipped (CSMP_SKIP)")
 else

@@ -100,6 +100,7 @@ class Comparer {
     for (auto [ei, ai] : pairs) {
       const Cell& ec = er.values[ei];
       const Cell& ac = ar.values[ai];
+      if (ec.unreadable) continue;  // marked `?` in EXPECTED: nothing to compare it with
       ColumnStat& s = Stat(e.columns[ei]);
       ++s.compared;
       ++out_.values_compared;
@@ -176,6 +177,7 @@ std::string Units(double units, int digits) {
 }  // namespace
 
 bool ValuesEqual(const Cell& expected, const Cell& actual, const Options& options) {
+  if (expected.unreadable) return true;
   double e = expected.value, a = actual.value;
   double dev = Deviation(e, a);
   if (dev == 0) return true;

@@ -25,6 +25,9 @@ struct Cell {
   int digits = 0;    ///< significant digits printed (0 for zero, NaN, INF)
   std::string text;  ///< as printed, for the report
   SourceLoc loc;
+  /// `?` (or `??...`) in a typed listing: a value that could not be read from
+  /// the paper. It holds its place in the row and is never compared.
+  bool unreadable = false;
 };
 
 struct Row {

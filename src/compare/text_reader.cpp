@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <string>
 
 #include "compare/number.hpp"
@@ -31,6 +32,8 @@ std::vector<Token> Tokenize(std::string_view line, size_t from) {
 }
 
 std::optional<Cell> MakeCell(std::string_view text, SourceLoc loc) {
+  if (!text.empty() && text.find_first_not_of('?') == std::string_view::npos)
+    return Cell{std::numeric_limits<double>::quiet_NaN(), 0, std::string(text), loc, true};
   std::optional<ParsedNumber> n = ParseNumber(text);
   if (!n) return std::nullopt;
   return Cell{n->value, n->digits, std::string(text), loc};

@@ -58,7 +58,7 @@ TEST(CliCompare, GoldenTablesAgainstFreshRuns) {
     std::string deck = std::string("tests/golden/") + name + ".csmp";
     ASSERT_EQ(RunCsmp("run " + deck + " --format csv -o '" + csv + "'").exit_code, 0) << name;
     ASSERT_EQ(RunCsmp("run " + deck + " -o '" + lst + "'").exit_code, 0) << name;
-    std::string golden = std::string("tests/golden/") + name + ".out";
+    std::string golden = std::string("tests/golden/") + name + ".expected.txt";
     Outcome t = RunCsmp("compare " + golden + " '" + lst + "'");
     EXPECT_EQ(t.exit_code, 0) << name << "\n" << t.out << t.err;
     Outcome c = RunCsmp("compare " + golden + " '" + csv + "'");
@@ -67,7 +67,7 @@ TEST(CliCompare, GoldenTablesAgainstFreshRuns) {
     std::remove(lst.c_str());
   }
   // reruns: 3 runs of 5 rows, X and Y.
-  Outcome r = RunCsmp("compare tests/golden/reruns.out tests/golden/reruns.out");
+  Outcome r = RunCsmp("compare tests/golden/reruns.expected.txt tests/golden/reruns.expected.txt");
   EXPECT_NE(r.out.find("equal: 3 runs, 30 values compared\n"), std::string::npos) << r.out;
 }
 

@@ -1,6 +1,6 @@
 // End to end: printed PRINT tables and full diagnostic texts of the real binary.
 //
-// tests/golden/NAME.out is the table `csmp run tests/golden/NAME.csmp` must
+// tests/golden/NAME.expected.txt is the table `csmp run tests/golden/NAME.csmp` must
 // print, character for character, written by hand from the layout rules in
 // docs/output.md with values that are exact (see each deck's comment cards).
 // tests/errors/NAME.err is the exact stderr of `csmp run tests/errors/NAME.csmp`;
@@ -17,10 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The NAME of every dir/NAME<ext> (ext may have two dots: ".expected.txt").
 std::vector<std::string> Cases(const std::string& dir, const std::string& ext) {
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(fs::path(CSMP_SOURCE_DIR) / dir))
-    if (e.path().extension() == ext) names.push_back(e.path().stem().string());
+  for (const auto& e : fs::directory_iterator(fs::path(CSMP_SOURCE_DIR) / dir)) {
+    std::string file = e.path().filename().string();
+    if (file.size() > ext.size() && file.ends_with(ext))
+      names.push_back(file.substr(0, file.size() - ext.size()));
+  }
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -39,10 +43,11 @@ std::string FirstDifference(const std::string& want, const std::string& got) {
 }
 
 TEST(Golden, PrintedTables) {
-  std::vector<std::string> cases = Cases("tests/golden", ".out");
+  // The hand-written tables, which `csmp test tests/golden` also checks (numbers only).
+  std::vector<std::string> cases = Cases("tests/golden", ".expected.txt");
   ASSERT_GE(cases.size(), 2u);
   for (const std::string& name : cases) {
-    std::string want = ReadFile(std::string(CSMP_SOURCE_DIR) + "/tests/golden/" + name + ".out");
+    std::string want = ReadFile(std::string(CSMP_SOURCE_DIR) + "/tests/golden/" + name + ".expected.txt");
     Outcome o = RunCsmp("run tests/golden/" + name + ".csmp");
     EXPECT_EQ(o.exit_code, 0) << name << ": " << o.err;
     EXPECT_EQ(o.err, "") << name;

@@ -35,7 +35,7 @@ TEST(Limits, ADirectoryIsNotReadAsAnEmptyDeck) {
   Outcome o = RunCsmp("run tests/golden");
   EXPECT_EQ(o.exit_code, 74);
   EXPECT_EQ(o.err, "csmp: error: cannot read deck 'tests/golden': it is a directory\n");
-  Outcome c = RunCsmp("compare tests/golden tests/golden/reruns.out");
+  Outcome c = RunCsmp("compare tests/golden tests/golden/reruns.expected.txt");
   EXPECT_EQ(c.exit_code, 2);
   EXPECT_EQ(c.err, "csmp: error: cannot read 'tests/golden': it is a directory\n");
 }

@@ -178,3 +178,29 @@ TEST(CompareTables, ZerosNeedAnExactZeroOrAtol) {
 
 }  // namespace
 }  // namespace csmp::compare
+
+namespace csmp::compare {
+namespace {
+
+TEST(CompareTables, UnreadableMarkIsNeverCompared) {
+  // A typed listing with two values that could not be read off the paper: `?`
+  // holds the place and is skipped; the readable .88250 is still compared.
+  auto e =
+      testing::FromText("typed.lst", "  TIME  X  XDOT\n  .0  ?  -.50000\n  .25  .88250  ???\n");
+  auto a =
+      testing::FromText("typed.lst", "  TIME  X  XDOT\n  .0  7.0  -.50000\n  .25  .88250  9.0\n");
+  ASSERT_TRUE(e->listing) << e->Rendered();
+  ASSERT_TRUE(a->listing) << a->Rendered();
+  Comparison c = Compare(*e->listing, *a->listing, {});
+  EXPECT_TRUE(c.equal()) << Report(c, "e", "a");
+  EXPECT_EQ(c.values_compared, 2u);
+  auto b =
+      testing::FromText("typed.lst", "  TIME  X  XDOT\n  .0  1.0  -.50000\n  .25  .88251  9.0\n");
+  ASSERT_TRUE(b->listing);
+  EXPECT_EQ(Compare(*e->listing, *b->listing, {}).differences.size(), 1u);
+  // In ACTUAL a mark is not a number of the run: it differs from a number.
+  EXPECT_FALSE(Compare(*a->listing, *e->listing, {}).equal());
+}
+
+}  // namespace
+}  // namespace csmp::compare
