@@ -249,7 +249,7 @@ TEST_F(CsmpTest, JunitReportValidatesAgainstTheSchema) {
                   "<testsuite name=\"csmp test\" tests=\"5\" failures=\"2\" errors=\"1\" "
                   "skipped=\"1\""))
       << xml;
-  EXPECT_TRUE(Has(xml, "'&lt;1&amp;0&gt;' is not a number")) << xml;
+  EXPECT_TRUE(Has(xml, "&apos;&lt;1&amp;0&gt;&apos; is not a number")) << xml;
   EXPECT_TRUE(Has(xml, "<failure message=\"csmp run exited with 65\" type=\"failed\">")) << xml;
   EXPECT_TRUE(Has(xml,
                   "<testcase name=\"none.csmp\" classname=\"csmp\" time=\"0.000\">\n"
