@@ -47,7 +47,8 @@ TEST(Golden, PrintedTables) {
   std::vector<std::string> cases = Cases("tests/golden", ".expected.txt");
   ASSERT_GE(cases.size(), 2u);
   for (const std::string& name : cases) {
-    std::string want = ReadFile(std::string(CSMP_SOURCE_DIR) + "/tests/golden/" + name + ".expected.txt");
+    std::string want =
+        ReadFile(std::string(CSMP_SOURCE_DIR) + "/tests/golden/" + name + ".expected.txt");
     Outcome o = RunCsmp("run tests/golden/" + name + ".csmp");
     EXPECT_EQ(o.exit_code, 0) << name << ": " << o.err;
     EXPECT_EQ(o.err, "") << name;
