@@ -139,6 +139,16 @@ void MarkSharedExpected(std::vector<TestCase>& cases) {
 
 }  // namespace
 
+namespace {
+
+// A line of an expected file's header: `#` first (old listings never start so).
+bool IsHeaderLine(const std::string& line) {
+  std::string t = Trim(line);
+  return !t.empty() && t[0] == '#';
+}
+
+}  // namespace
+
 std::vector<std::string> OptionWords(std::string& text, bool deck, bool blank) {
   std::vector<std::string> words;
   size_t pos = 0;
@@ -147,11 +157,11 @@ std::vector<std::string> OptionWords(std::string& text, bool deck, bool blank) {
     size_t len = (nl == std::string::npos ? text.size() : nl) - pos;
     std::string line = text.substr(pos, len);
     size_t at = OptionStart(line, deck ? '*' : '#');
-    if (at != std::string::npos) {
-      AddWords(line.substr(at), words);
+    if (at != std::string::npos) AddWords(line.substr(at), words);
+    if (!deck && IsHeaderLine(line)) {
       if (blank) text.replace(pos, len, std::string(len, ' '));
-    } else if (!deck && !Trim(line).empty()) {
-      break;  // the header ends at the first other line
+    } else if (!deck) {
+      break;  // the header ends at the first other line, a blank one too
     }
     pos += len + 1;
   }
@@ -159,12 +169,9 @@ std::vector<std::string> OptionWords(std::string& text, bool deck, bool blank) {
 }
 
 std::string HeaderLines(const std::string& text) {
-  std::string copy = text, head;
-  std::istringstream in(copy);
-  for (std::string line; std::getline(in, line);) {
-    if (OptionStart(line, '#') == std::string::npos) break;
-    head += line + "\n";
-  }
+  std::istringstream in(text);
+  std::string head;
+  for (std::string line; std::getline(in, line) && IsHeaderLine(line);) head += line + "\n";
   return head;
 }
 

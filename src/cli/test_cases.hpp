@@ -29,8 +29,9 @@ struct TestCase {
 };
 
 /// The `* csmp-test:` / `# csmp-test:` words of `text`: for a deck its comment
-/// cards, for an expected file its leading header lines. Header lines are
-/// blanked in `text` (line numbers stay) when `blank` is set.
+/// cards, for an expected file its header (its leading lines that start with
+/// `#`, comments or options). The header is blanked in `text` (line numbers
+/// stay) when `blank` is set.
 std::vector<std::string> OptionWords(std::string& text, bool deck, bool blank);
 
 /// Applies option words; returns an error message, empty if all were understood.
@@ -41,7 +42,7 @@ std::string ApplyOptions(const std::vector<std::string>& words, CaseOptions& opt
 std::vector<TestCase> FindCases(const std::vector<std::string>& paths,
                                 std::vector<std::string>& errors);
 
-/// The leading `# csmp-test:` lines of an expected file, kept by --bless.
+/// The header (leading `#` lines) of an expected file, kept by --bless.
 std::string HeaderLines(const std::string& text);
 
 }  // namespace csmp::cli

@@ -142,7 +142,8 @@ TEST_F(CsmpTest, UnreadableExpectedFileIsALocatedErrorAndExitsTwo) {
 
 TEST_F(CsmpTest, BlessRewritesOnlyDecksThatRunAndKeepsTheHeader) {
   Write("ramp.csmp", kDeck);
-  Write("ramp.expected.txt", "# csmp-test: --digits 3\n  TIME X Y\n  .0 .0 7.0\n");
+  Write("ramp.expected.txt",
+        "# worked by hand\n# csmp-test: --digits 3\n  TIME X Y\n  .0 .0 7.0\n");
   Write("bad.csmp", "   Y = INTGRL(0.0, RATE)\nTIMER FINTIM=1.0\nPRINT Y\nEND\nSTOP\n");
   Write("bad.expected.txt", "old\n");
   Outcome o = Test("--bless");
@@ -152,7 +153,8 @@ TEST_F(CsmpTest, BlessRewritesOnlyDecksThatRunAndKeepsTheHeader) {
   EXPECT_TRUE(Has(o.out, "bad.csmp: failed (")) << o.out;
   EXPECT_EQ(Read("bad.expected.txt"), "old\n");
   std::string blessed = Read("ramp.expected.txt");
-  EXPECT_EQ(blessed.rfind("# csmp-test: --digits 3\n", 0), 0u) << blessed;
+  EXPECT_EQ(blessed.rfind("# worked by hand\n# csmp-test: --digits 3\n $$$ csmp", 0), 0u)
+      << blessed;
   EXPECT_TRUE(Has(blessed, "       1.00000       2.0000       3.0000\n")) << blessed;
   // Blessed again: nothing changes, and the suite passes without --bless.
   fs::remove(dir_ / "bad.csmp");
