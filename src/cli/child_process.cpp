@@ -71,6 +71,15 @@ bool Child::Poll() {
   return true;
 }
 
+void Child::Kill() {
+  if (done_) return;
+  kill(-pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  done_ = true;
+  end_ = std::chrono::steady_clock::now();
+}
+
 double Child::seconds() const {
   auto until = done_ ? end_ : std::chrono::steady_clock::now();
   return std::chrono::duration<double>(until - start_).count();

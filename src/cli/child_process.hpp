@@ -34,6 +34,8 @@ class Child {
   Child(const ChildSpec& spec, std::chrono::duration<double> limit);
   /// True once the child has ended (or was killed at its deadline); never blocks.
   bool Poll();
+  /// Kills the child's process group now and reaps it (an interrupted suite).
+  void Kill();
   const ChildResult& result() const { return result_; }
   double seconds() const;
 

@@ -1,10 +1,12 @@
 #include "cli/test_command.hpp"
 
+#include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,6 +26,21 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kAllPassed = 0, kSomeFailed = 1, kUnreadable = 2;
+
+// The children have process groups of their own (so that a deadline kills all
+// they started), which also keeps a terminal's Ctrl-C from reaching them: on
+// SIGINT or SIGTERM the suite kills them itself before it ends.
+volatile std::sig_atomic_t g_interrupted = 0;
+
+extern "C" void OnInterrupt(int sig) { g_interrupted = sig; }
+
+void CatchInterrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = OnInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 std::string DisplayName(const TestCase& c) {
   if (c.kind == ExpectedKind::kCsv) return c.deck + " (csv)";
@@ -81,6 +98,10 @@ std::vector<CaseResult> RunAll(const std::vector<TestCase>& cases, const TestArg
   size_t next = 0, printed = 0;
   int jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
   while (printed < cases.size()) {
+    if (g_interrupted) {
+      for (Running& r : running) r.child->Kill();
+      return {};
+    }
     while (next < cases.size() && static_cast<int>(running.size()) < jobs) {
       const TestCase& c = cases[next];
       if (!c.problem.empty() || c.kind == ExpectedKind::kNone) {
@@ -215,10 +236,15 @@ int RunTests(const TestArgs& args, const char* argv0) {
     return kUnreadable;
   }
   auto start = std::chrono::steady_clock::now();
+  CatchInterrupts();
   std::vector<CaseResult> results = RunAll(cases, args, SelfExecutable(argv0), root);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::error_code ec;
   fs::remove_all(root, ec);
+  if (g_interrupted) {
+    std::cerr << "csmp: interrupted; the running decks were killed\n";
+    return 128 + g_interrupted;
+  }
   PrintSummary(cases, results, seconds);
   bool unreadable = !errors.empty();
   bool failed = false;

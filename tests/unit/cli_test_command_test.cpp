@@ -127,6 +127,31 @@ TEST_F(CsmpTest, HangingDeckTimesOutAndTheSuiteGoesOn) {
   EXPECT_TRUE(Has(Test("--timeout 600").out, "still running after 0.2 s")) << "own limit";
 }
 
+// True if some process has `part` in its command line.
+bool ProcessRunning(const std::string& part) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    std::string cmdline = ReadFile((e.path() / "cmdline").string());
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(part) != std::string::npos && cmdline.find(" run ") != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+TEST_F(CsmpTest, TerminatedSuiteKillsItsRunningDecks) {
+  Write("slow.csmp",
+        "   Y = INTGRL(0.0, 1.0)\nTIMER FINTIM=1.0E9, DELT=1.0, PRDEL=1.0E9\nMETHOD RECT\n"
+        "PRINT Y\nEND\nSTOP\n");
+  Write("slow.expected.txt", kTable);
+  std::string deck = (dir_ / "slow.csmp").string();
+  std::string cmd = "cd '" + dir_.string() + "' && { '" + CSMP_BINARY +
+                    "' test --timeout 600 >/dev/null 2>&1 & p=$!; sleep 0.5; kill -TERM $p; "
+                    "wait $p; echo $? >rc; }";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(Read("rc"), "143\n");  // 128 + SIGTERM
+  EXPECT_FALSE(ProcessRunning(deck)) << "the deck's child outlived the suite";
+}
+
 TEST_F(CsmpTest, UnreadableExpectedFileIsALocatedErrorAndExitsTwo) {
   Write("ramp.csmp", kDeck);
   Write("ramp.expected.txt", "# csmp-test: --digits 5\n  TIME  X  Y\n  .0  .0  1.OOOO\n");
