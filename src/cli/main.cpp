@@ -441,10 +441,11 @@ int Compare(const CompareArgs& args) {
 // CLI11 says "A subcommand is required" for `csmp frob`: name the word instead.
 bool UnknownSubcommand(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0') return false;
-  const std::vector<std::string> known = {"run", "check", "compare", "plot"};
+  const std::vector<std::string> known = {"run", "check", "compare", "plot", "test"};
   const std::string word = argv[1];
   if (std::find(known.begin(), known.end(), word) != known.end()) return false;
-  std::cerr << "csmp: error: unknown subcommand '" << word << "' (run, check, compare, plot)\n";
+  std::cerr << "csmp: error: unknown subcommand '" << word
+            << "' (run, check, compare, plot, test)\n";
   std::string near = ClosestName(word, known);
   if (!near.empty()) std::cerr << "csmp: note: did you mean '" << near << "'?\n";
   return true;

@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kAllPassed = 0, kSomeFailed = 1, kUnreadable = 2;
+// A file that cannot be read is 74, as in every subcommand (docs/user-guide.md).
+constexpr int kAllPassed = 0, kSomeFailed = 1, kUnreadable = 74;
 
 // The children have process groups of their own (so that a deadline kills all
 // they started), which also keeps a terminal's Ctrl-C from reaching them: on
@@ -197,7 +198,7 @@ CLI::App* AddTestCommand(CLI::App& app, TestArgs& args) {
   CLI::App* cmd = app.add_subcommand(
       "test",
       "run every deck that has an expected output beside it and compare; exit 0 all "
-      "passed, 1 any failed, 2 unreadable input");
+      "passed, 1 any failed, 74 unreadable input");
   cmd->add_option("paths", args.paths, "decks or folders (default: the current folder)");
   cmd->add_option("-j,--jobs", args.jobs, "decks run at once (default: one per processor)")
       ->check(CLI::Range(1, 256));

@@ -156,12 +156,12 @@ TEST_F(CsmpTest, UnreadableExpectedFileIsALocatedErrorAndExitsTwo) {
   Write("ramp.csmp", kDeck);
   Write("ramp.expected.txt", "# csmp-test: --digits 5\n  TIME  X  Y\n  .0  .0  1.OOOO\n");
   Outcome o = Test("");
-  EXPECT_EQ(o.exit_code, 2) << o.out << o.err;
+  EXPECT_EQ(o.exit_code, 74) << o.out << o.err;
   EXPECT_TRUE(Has(o.out, "ramp.csmp: error\n")) << o.out;
   EXPECT_TRUE(Has(o.out, "  ramp.expected.txt:3:11: error: '1.OOOO' is not a number\n")) << o.out;
   // A deck that cannot be read at all, named on the command line.
   o = Test("no_such.csmp");
-  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.exit_code, 74);
   EXPECT_EQ(o.err, "csmp: error: cannot read 'no_such.csmp': No such file or directory\n");
 }
 
@@ -195,7 +195,7 @@ TEST_F(CsmpTest, DeckCardOptionsSetTheRun) {
   EXPECT_EQ(o.exit_code, 0) << o.out << o.err;
   Write("ramp.csmp", std::string("* csmp-test: --colour red\n") + kDeck);
   o = Test("");
-  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.exit_code, 74);
   EXPECT_TRUE(Has(o.out, "  csmp-test options: '--colour red' is not an option")) << o.out;
 }
 
@@ -211,7 +211,7 @@ TEST_F(CsmpTest, CsvAndJsonExpectedFiles) {
   EXPECT_TRUE(Has(o.out, "ramp.csmp (json): ok (")) << o.out;
   Write("ramp.expected.json", "{\"runs\":[{\"columns\":[\"TIME\",\"X\"],\n  \"rows\":[[0,]]}]}");
   o = Test("");
-  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_EQ(o.exit_code, 74);
   EXPECT_TRUE(Has(o.out, "  ramp.expected.json:2:14: error: not csmp's JSON output")) << o.out;
 }
 
@@ -229,7 +229,7 @@ TEST_F(CsmpTest, TwoDecksClaimingOneExpectedFile) {
   Write("ramp.csm", kDeck);
   Write("ramp.expected.txt", kTable);
   Outcome o = Test("");
-  EXPECT_EQ(o.exit_code, 2) << o.out;
+  EXPECT_EQ(o.exit_code, 74) << o.out;
   EXPECT_TRUE(Has(o.out, "ramp.csm: error\n")) << o.out;
   EXPECT_TRUE(Has(o.out, "ramp.csmp: error\n")) << o.out;
   EXPECT_TRUE(Has(o.out,
@@ -270,7 +270,7 @@ TEST_F(CsmpTest, JunitReportValidatesAgainstTheSchema) {
   Write("bad.expected.txt", kTable);
   Write("none.csmp", kDeck);
   Outcome o = Test("--junit report.xml");
-  EXPECT_EQ(o.exit_code, 2) << o.out;
+  EXPECT_EQ(o.exit_code, 74) << o.out;
   std::string xml = Read("report.xml");
   EXPECT_TRUE(Has(xml,
                   "<testsuite name=\"csmp test\" tests=\"5\" failures=\"2\" errors=\"1\" "
