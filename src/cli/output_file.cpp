@@ -32,6 +32,29 @@ void UsualPermissions(int fd) {
   }
 }
 
+// Creates a private temporary file beside `path`; its name, or "" with `why`.
+std::string CreateBeside(const std::string& path, bool usual_permissions, std::string& why) {
+  std::string name = Template(path);
+  std::vector<char> buf(name.begin(), name.end());
+  buf.push_back('\0');
+  int fd = ::mkstemp(buf.data());
+  if (fd < 0) {
+    why = std::strerror(errno);
+    return "";
+  }
+  if (usual_permissions) UsualPermissions(fd);
+  ::close(fd);
+  return buf.data();
+}
+
+// A path that exists and is not a regular file (/dev/stdout, /dev/full, a FIFO) is
+// written in place: it cannot be replaced by a rename.
+bool WrittenInPlace(const std::string& path) {
+  std::error_code ec;
+  auto st = std::filesystem::status(path, ec);
+  return !ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
+}
+
 }  // namespace
 
 OutputFile::~OutputFile() {
@@ -43,23 +66,8 @@ OutputFile::~OutputFile() {
 
 bool OutputFile::Open(const std::string& path, std::string& why) {
   path_ = path;
-  std::error_code ec;
-  auto st = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    tmp_ = path;
-  } else {
-    std::string name = Template(path);
-    std::vector<char> buf(name.begin(), name.end());
-    buf.push_back('\0');
-    int fd = ::mkstemp(buf.data());
-    if (fd < 0) {
-      why = std::strerror(errno);
-      return false;
-    }
-    UsualPermissions(fd);
-    ::close(fd);
-    tmp_ = buf.data();
-  }
+  tmp_ = WrittenInPlace(path) ? path : CreateBeside(path, true, why);
+  if (tmp_.empty()) return false;
   file_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!file_) {
     why = std::strerror(errno);
@@ -83,19 +91,10 @@ bool OutputFile::Commit(std::string& why) {
 }
 
 bool CanCreateBeside(const std::string& path, std::string& why) {
-  std::error_code ec;
-  auto st = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) return true;
-  std::string name = Template(path);
-  std::vector<char> buf(name.begin(), name.end());
-  buf.push_back('\0');
-  int fd = ::mkstemp(buf.data());
-  if (fd < 0) {
-    why = std::strerror(errno);
-    return false;
-  }
-  ::close(fd);
-  ::unlink(buf.data());
+  if (WrittenInPlace(path)) return true;
+  const std::string probe = CreateBeside(path, false, why);
+  if (probe.empty()) return false;
+  ::unlink(probe.c_str());
   return true;
 }
 

@@ -8,22 +8,12 @@
 #include <map>
 #include <optional>
 
+#include "cli/text.hpp"
 #include "grammar/common.hpp"
 
 namespace csmp::cli {
 
 namespace {
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string Trim(const std::string& s) {
-  size_t b = s.find_first_not_of(' ');
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(' ') - b + 1);
-}
 
 constexpr sema::SystemVariable kTimerVariables[] = {
     sema::SystemVariable::kFintim, sema::SystemVariable::kDelt,   sema::SystemVariable::kPrdel,

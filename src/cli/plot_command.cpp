@@ -7,6 +7,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli/read_file.hpp"
+#include "cli/text.hpp"
 
 namespace csmp::cli {
 
@@ -14,11 +15,6 @@ namespace {
 
 void Print(const DiagnosticSink& diag, const SourceSet& sources) {
   for (const Diagnostic& d : diag.diagnostics()) std::cerr << Render(d, sources);
-}
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 }  // namespace

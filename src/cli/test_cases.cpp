@@ -7,23 +7,13 @@
 #include <sstream>
 
 #include "cli/read_file.hpp"
+#include "cli/text.hpp"
 
 namespace csmp::cli {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string Trim(const std::string& s) {
-  size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
 
 // "csmp-test:" after the comment mark, in any case; npos if the line is not one.
 size_t OptionStart(const std::string& line, char mark) {
