@@ -265,6 +265,9 @@ out::RunInfo RunExecutor::Header(const sema::RunSpec& run, int run_count,
     info.varied.push_back({model_.symbols[id].name, slots_[id]});
   for (SourceLoc loc : run.card_locs)
     for (std::string& c : CardsAt(sources_, loc)) info.cards.push_back(std::move(c));
+  // The values the command line put in place of the deck's, after the cards they
+  // override, so that the echo shows what the run used.
+  for (const std::string& line : opt_.echo) info.cards.push_back(line);
   for (sema::SymbolId id : columns) info.columns.push_back(model_.symbols[id].name);
   return info;
 }

@@ -30,6 +30,9 @@ struct Options {
   /// --set NAME=VALUE, applied to every run (the CLI has checked the names and also
   /// written the values into the model's runs: cli/overrides.hpp).
   std::vector<Override> overrides;
+  /// The command-line settings that replace the deck's values ("--set FINTIM=1.0"),
+  /// echoed after the deck's cards in every run's header (table and JSON).
+  std::vector<std::string> echo;
   /// The deck's FORTRAN subprograms, bound to the program (eval::BindExternal);
   /// their runtime errors stop the run and are reported with their position.
   FortranCaller* fortran = nullptr;

@@ -30,6 +30,21 @@ TEST(BadInput, SetReplacesAMultiValuedList) {
   EXPECT_NEAR(csv.Value(6, "Y"), std::exp(-6.0), 1e-8);
 }
 
+// The echoed cards show what the run used: each --set after the deck's cards.
+TEST(BadInput, SetValuesAreEchoedAfterTheCards) {
+  Outcome t = RunCsmp("run tests/golden/decay.csmp --set FINTIM=1 --set K=0.25");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find(" PRINT Y\n --set FINTIM=1  (in place of the deck's value)\n"
+                       " --set K=0.25  (in place of the deck's value)\n"),
+            std::string::npos)
+      << t.out;
+  Outcome j = RunCsmp("run tests/golden/decay.csmp --set FINTIM=1 --format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  EXPECT_NE(j.out.find("\"PRINT Y\",\"--set FINTIM=1  (in place of the deck's value)\"]"),
+            std::string::npos)
+      << j.out;
+}
+
 TEST(BadInput, SetOnARenamedTimerName) {
   Outcome o = RunCsmp("run tests/errors/cli/renamed.csmp --set FIN=2 --format csv");
   ASSERT_EQ(o.exit_code, 0) << o.err;
