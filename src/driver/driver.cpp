@@ -359,11 +359,8 @@ const eval::StatementMark* RunExecutor::NotFinite() const {
 void RunExecutor::ReportNotFinite(const sema::RunSpec& run, double t) {
   // The output point again, every block as defined there (ModelSystem::Sample).
   eval::Runtime rt_copy = rt_;
-  if (rt_copy.switch_policy == eval::Runtime::SwitchPolicy::kLocked)
-    rt_copy.switch_policy = eval::Runtime::SwitchPolicy::kSample;
-  rt_copy.interval_end = std::numeric_limits<double>::infinity();
   std::vector<double> copy = slots_;
-  copy[prog_.interval_end_slot] = rt_copy.interval_end;
+  ModelSystem::AsSampled(prog_, rt_copy, copy.data());
   const std::string what = ReportBadStatement(run, t, std::move(copy), std::move(rt_copy),
                                               "a value is not a finite number");
   obs_.End({out::RunEnd::Reason::kFailed, t, what});

@@ -43,16 +43,21 @@ class ModelSystem final : public solve::OdeSystem {
     if (rt_ == nullptr) return Evaluate(t, y);
     const eval::Runtime::SwitchPolicy policy = rt_->switch_policy;
     const double end = slots_[p_.interval_end_slot], rt_end = rt_->interval_end;
-    // Free switches (fixed-step methods) are evaluated as defined already.
-    if (policy == eval::Runtime::SwitchPolicy::kLocked)
-      rt_->switch_policy = eval::Runtime::SwitchPolicy::kSample;
     for (size_t m = 0; m < event_time_.size(); ++m)
       rt_->at_equality[m] = std::fabs(t - event_time_[m]) <= solve::EventTimeTolerance(t);
-    slots_[p_.interval_end_slot] = rt_->interval_end = std::numeric_limits<double>::infinity();
+    AsSampled(p_, *rt_, slots_);
     Evaluate(t, y);
     rt_->switch_policy = policy;
     slots_[p_.interval_end_slot] = end;
     rt_->interval_end = rt_end;
+  }
+  /// Sets `rt` and `slots` so that an evaluation gives every block as defined: locked
+  /// switches sampled (free ones, under fixed-step methods, are so already), and no
+  /// interval end making a STEP or IMPULS the left limit.
+  static void AsSampled(const eval::Program& p, eval::Runtime& rt, double* slots) {
+    if (rt.switch_policy == eval::Runtime::SwitchPolicy::kLocked)
+      rt.switch_policy = eval::Runtime::SwitchPolicy::kSample;
+    slots[p.interval_end_slot] = rt.interval_end = std::numeric_limits<double>::infinity();
   }
 
   bool Derivatives(double t, const double* y, double* ydot) override {

@@ -476,6 +476,7 @@ int64_t ModeAfterCrossing(const Instr& in, int64_t mode, int j, int dir) {
 /// The mode that holds exactly where switching function j is zero, for a switch that
 /// was in `before` and crossed it in direction dir: the branch of the definition that
 /// includes the equality (INSW's X1 = 0 gives X3, FCNSW's X3, .GT. false, .GE. true).
+/// Only for the discontinuous switches: a kink block is always evaluated as defined.
 int64_t ModeAtEquality(const Instr& in, int64_t before, int j, int dir) {
   if (IsBitMode(in.op)) return before & ~(int64_t{1} << j);  // an argument of 0 is false
   switch (in.op) {
@@ -486,11 +487,6 @@ int64_t ModeAtEquality(const Instr& in, int64_t before, int j, int dir) {
     case Opcode::kLt:
     case Opcode::kGt:
       return 0;
-    case Opcode::kLimit:
-    case Opcode::kDeadsp:
-    case Opcode::kAbs:
-    case Opcode::kRamp:  // continuous: either side gives the same value
-      return ModeAfterCrossing(in, before, j, dir);
     default:  // INSW, COMPAR, .LE., .GE., SIGN, STEP, SINE: on from the switching point
       return 1;
   }
@@ -622,7 +618,8 @@ double Switched(const Instr& in, const double* s, Runtime* rt) {
     return out;
   }
   int64_t used = mode;
-  if (policy == Runtime::SwitchPolicy::kSample || IsKinkBlock(in.op)) {
+  const bool kink = IsKinkBlock(in.op);
+  if (policy == Runtime::SwitchPolicy::kSample || kink) {
     // As defined at this point, whatever the recorded mode: an output point, or a block
     // whose value is continuous (its kinks are still roots, for accuracy).
     used = FreeMode(in, s);
@@ -630,7 +627,7 @@ double Switched(const Instr& in, const double* s, Runtime* rt) {
       mode = used;
     // At its own switching event the argument is at the switching point, up to the
     // root finder's tolerance: the definition's value there is the equality's branch.
-    if (policy == Runtime::SwitchPolicy::kSample && rt->at_equality[m] != 0 && !IsKinkBlock(in.op))
+    if (policy == Runtime::SwitchPolicy::kSample && rt->at_equality[m] != 0 && !kink)
       used = rt->equality_mode[m];
   } else if (policy != Runtime::SwitchPolicy::kLocked) {
     const int8_t c0 = rt->crossed[2 * m], c1 = rt->crossed[2 * m + 1];
