@@ -13,9 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string WriteDeck(const std::string& name, const std::string& text) {
-  fs::path p = fs::path(::testing::TempDir()) / (name + std::to_string(::getpid()) + ".csmp");
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return WriteTempDeck(name + std::to_string(::getpid()) + ".csmp", text);
 }
 
 TEST(BadInput, SetReplacesAMultiValuedList) {

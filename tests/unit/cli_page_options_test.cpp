@@ -4,18 +4,10 @@
 // exact, so each mark is computed by hand.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "cli_support.hpp"
 
 namespace csmp::testing {
 namespace {
-
-std::string WriteDeck(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 std::size_t Count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -39,7 +31,7 @@ TEST(CliPageOptions, MergeAndNtabWithWidthInInches) {
       "PAGE MERGE, NTAB, WIDTH=4.1\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("page_merge.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("page_merge.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(o.err, "");
   const std::string want =
@@ -77,7 +69,7 @@ TEST(CliPageOptions, XyplotNamesEqualToAnOutputCardAreDrawnOnce) {
       "PAGE NTAB\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("page_names_once.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("page_names_once.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(Count(o.out, " X AXIS = X "), 1u) << o.out;
   // WIDTH=3.0 is 30 positions, grid columns 0, 7 (7.25), 15 (14.5), 22 (21.75), 29;

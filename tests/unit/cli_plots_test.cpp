@@ -4,18 +4,10 @@
 // and Y = 2*TIME, so every plotted column is computed by hand below.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "cli_support.hpp"
 
 namespace csmp::testing {
 namespace {
-
-std::string WriteDeck(const std::string& name, const std::string& text) {
-  std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
 
 constexpr const char* kDeck =
     "LABEL RAMP\n"
@@ -30,7 +22,7 @@ constexpr const char* kDeck =
     "STOP\n";
 
 TEST(CliPlots, PrintPlotSampledEveryOutdel) {
-  Outcome o = RunCsmp("run '" + WriteDeck("plots_ramp.csmp", kDeck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("plots_ramp.csmp", kDeck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   // X on .0 .. 2.0000 (step .5): column X/2*40 = 0, 10, 20, 30, 40.
   const std::string want =
@@ -73,7 +65,7 @@ TEST(CliPlots, PrintPlotOfAnArrayElement) {
       "PRTPLT C(1, C(2))\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("plots_array.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("plots_array.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string want =
       " '+' = C(1)  SCALE .0 TO 2.0000  MINIMUM .0  MAXIMUM 2.0000\n"
@@ -89,7 +81,7 @@ TEST(CliPlots, PrintPlotOfAnArrayElement) {
 }
 
 TEST(CliPlots, CsvHasOnlyThePrintRows) {
-  Outcome o = RunCsmp("run --format csv '" + WriteDeck("plots_ramp_csv.csmp", kDeck) + "'");
+  Outcome o = RunCsmp("run --format csv '" + WriteTempDeck("plots_ramp_csv.csmp", kDeck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(o.out, "run,TIME,X\n1,0,0\n1,2,2\n");
 }
@@ -108,7 +100,7 @@ TEST(CliPlots, XyPlotOfACircle) {
       "PAGE XYPLOT, WIDTH=21, HEIGHT=13\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("plots_circle.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("plots_circle.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string want =
       "\n"
@@ -149,7 +141,7 @@ TEST(CliPlots, CallDebugDumpsIntoTheListing) {
       "PRINT X, Y\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("debug_ramp.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("debug_ramp.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string want =
       "          TIME            X            Y\n"
@@ -189,7 +181,7 @@ TEST(CliPlots, CallDebugAtTheStartOfTheRun) {
       "TIMER FINTIM=1.0, PRDEL=0.5, DELT=0.25\n"
       "END\n"
       "STOP\n";
-  Outcome o = RunCsmp("run '" + WriteDeck("debug_start.csmp", deck) + "'");
+  Outcome o = RunCsmp("run '" + WriteTempDeck("debug_start.csmp", deck) + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string want =
       "            .0       1.0000\n"

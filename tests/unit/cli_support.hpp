@@ -29,6 +29,13 @@ inline std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
+/// Writes a deck into the test temporary folder under `name`; returns its path.
+inline std::string WriteTempDeck(const std::string& name, const std::string& text) {
+  std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
 /// Runs `csmp <args>` from the source directory (so deck paths are relative and
 /// diagnostics name them as written).
 inline Outcome RunCsmp(const std::string& args) {
