@@ -10,16 +10,10 @@
 
 #include "output/observer.hpp"
 #include "output/plot_layout.hpp"
+#include "output_test_support.hpp"
 
 namespace csmp::out {
 namespace {
-
-Samples Sampled(const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-  Samples s;
-  s.times = times;
-  for (const auto& r : rows) s.values.insert(s.values.end(), r.begin(), r.end());
-  return s;
-}
 
 // X on -2 .. 2 (step 1): zero in column 10. SHADE fills '.' from there to the
 // point (the grid's 'I' stays); NTAB leaves out X's printed value.

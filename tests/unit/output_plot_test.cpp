@@ -11,16 +11,10 @@
 
 #include "output/observer.hpp"
 #include "output/plot_layout.hpp"
+#include "output_test_support.hpp"
 
 namespace csmp::out {
 namespace {
-
-Samples Sampled(const std::vector<double>& times, const std::vector<std::vector<double>>& rows) {
-  Samples s;
-  s.times = times;
-  for (const auto& r : rows) s.values.insert(s.values.end(), r.begin(), r.end());
-  return s;
-}
 
 TEST(NiceScale, FourDivisionsOfARoundStep) {
   auto eq = [](Scale s, double lo, double hi) {
