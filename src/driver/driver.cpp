@@ -358,9 +358,18 @@ std::string RunExecutor::ReportBadStatement(const sema::RunSpec& run, double tim
   if (rt_copy.fault.kind != eval::RuntimeFault::Kind::kNone)
     what = eval::DescribeFault(rt_copy.fault, model_);
   if (bad && bad->runaway) what = bad->what;
+  // A FORTRAN subprogram that failed is the cause; the NaN it left is only the symptom.
+  const fortran::RunStatus* fortran_error =
+      opt_.fortran && opt_.fortran->error() ? &*opt_.fortran->error() : nullptr;
+  if (fortran_error) what = fortran::ToDiagnostic(*fortran_error).message;
   Diagnostic& d = diag_.Error(
       run.end_loc,
       fmt::format("run {}: simulation failed at TIME = {:.6g}: {}", run.index, time, what));
+  if (fortran_error) {
+    DiagnosticSink::AddNote(d, fortran_error->loc, "the subprogram fails here");
+    if (bad) DiagnosticSink::AddNote(d, bad->loc, fmt::format("{} is computed here", bad->what));
+    return what;
+  }
   if (bad && bad->runaway) {
     DiagnosticSink::AddNote(d, bad->loc, "the block begins here");
   } else if (bad) {

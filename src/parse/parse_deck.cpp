@@ -203,6 +203,15 @@ size_t NumberBefore(const std::string& s, size_t end) {
 std::string Refine(const std::string& s, size_t where, const std::string& which, size_t& at) {
   const std::string card = FirstWord(s);
   const char c = where < s.size() ? s[where] : '\0';
+  // "FUNCTION =0.0,1.0": read as an assignment to a variable FUNCTION, which then fails at
+  // the first comma; what is missing is the table's name.
+  if (card == "FUNCTION" || card == "TABLE" || card == "AFGEN" || card == "NLFGEN") {
+    const size_t eq = SkipBlanks(s, SkipBlanks(s, 0) + card.size());
+    if (eq < s.size() && s[eq] == '=') {
+      at = eq;
+      return fmt::format("expected the table's name between {} and '='", card);
+    }
+  }
   // "1.0E+" or "1.0.5": a number that goes on past where the grammar could read it.
   if (size_t n = NumberBefore(s, where);
       n != std::string::npos && (c == 'E' || c == 'D' || c == '.')) {

@@ -804,20 +804,19 @@ E.update({
      []),
   ],
   'fortran_array_bounds_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (9, 7, 'in RATE: array subscript out of bounds: subscript 1 of A is 4, the '
-                'bounds are 1:3')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: array subscript out of bounds: subscript 1 of A is 4, the bounds are 1:3",
+     [(9, 7, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_sqrt_negative_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (7, 14, 'in RATE: SQRT of a negative argument')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: SQRT of a negative argument",
+     [(7, 14, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_division_by_zero_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (8, 12, 'in RATE: INTEGER division by zero')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: INTEGER division by zero",
+     [(8, 12, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_recursive': [
     (7, 23, 'error', 'FUNCTION RATE refers to itself (FORTRAN IV has no recursion)',
@@ -1022,9 +1021,9 @@ E.update({
      [(9, 7, "'SHIFT' is defined here")]),
   ],
   'fortran_log_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (7, 14, 'in RATE: logarithm of an argument <= 0')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: logarithm of an argument <= 0",
+     [(7, 14, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'runtime_fixed_step_blowup': [
     (6, 1, 'error', "run 1: simulation failed at TIME = 0.1: rate of 'Y' is +Inf",
@@ -1161,10 +1160,9 @@ E.update({
 # -- diagnostics: hangs, cascades, wrong or vague messages --
 E.update({
   'fortran_infinite_loop': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (8, 7, 'in RATE: stopped: more than 1000000 jumps back in one call (a loop that never '
-             'ends?)')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: stopped: more than 1000000 jumps back in one call (a loop that never ends?)",
+     [(8, 7, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'timer_stiff_delmax_tiny': [
     (4, 19, 'error', 'FINTIM 1 with DELMAX 1e-300 asks for more than 1000000000 steps (1e+300)',

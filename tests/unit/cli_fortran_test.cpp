@@ -54,9 +54,17 @@ TEST(Fortran, RuntimeErrorNamesTheFortranStatement) {
   double t = std::strtod(o.err.c_str() + head.size(), nullptr);
   EXPECT_GE(t, 1.5);
   EXPECT_LT(t, 1.75);
-  EXPECT_NE(o.err.find("tests/golden/fortran_error.csmp:16:14: note: in PICK: array subscript "
-                       "out of bounds: subscript 1 of A is 4, the bounds are 1:3\n"
+  // The headline is the subprogram's own error; the notes show where it failed and which
+  // statement called it.
+  EXPECT_NE(o.err.find(": in PICK: array subscript out of bounds: subscript 1 of A is 4, the "
+                       "bounds are 1:3\n"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("tests/golden/fortran_error.csmp:16:14: note: the subprogram fails here\n"
                        "   16 |       PICK = A(I)\n"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("tests/golden/fortran_error.csmp:4:4: note: 'X' is computed here\n"),
             std::string::npos)
       << o.err;
   // The rows before it stay: Y = INTGRL(X) = 0.5 + 1.0 + 0.75 = 2.25 at TIME 1.25 by hand,
