@@ -355,8 +355,8 @@ std::string RunExecutor::ReportBadStatement(const sema::RunSpec& run, double tim
   rt_copy.fault = {};
   const eval::StatementMark* bad = eval::FindBadStatement(prog_.dynamic, copy.data(), &rt_copy);
   std::string what = bad ? fmt::format("{} is {}", bad->what, ShowValue(copy[bad->slot])) : why;
-  if (rt_copy.fault.kind != eval::RuntimeFault::Kind::kNone)
-    what = eval::DescribeFault(rt_copy.fault, model_);
+  const bool fault = rt_copy.fault.kind != eval::RuntimeFault::Kind::kNone;
+  if (fault) what = eval::DescribeFault(rt_copy.fault, model_);
   if (bad && bad->runaway) what = bad->what;
   // A FORTRAN subprogram that failed is the cause; the NaN it left is only the symptom.
   const fortran::RunStatus* fortran_error =
@@ -372,6 +372,8 @@ std::string RunExecutor::ReportBadStatement(const sema::RunSpec& run, double tim
   }
   if (bad && bad->runaway) {
     DiagnosticSink::AddNote(d, bad->loc, "the block begins here");
+  } else if (bad && fault) {  // the NaN is the fault's mark, not a value of the model
+    DiagnosticSink::AddNote(d, bad->loc, fmt::format("in {}", bad->what));
   } else if (bad) {
     DiagnosticSink::AddNote(
         d, bad->loc, fmt::format("{} becomes {} here", bad->what, ShowValue(copy[bad->slot])));

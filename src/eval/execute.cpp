@@ -50,6 +50,8 @@ std::string DescribeFault(const RuntimeFault& f, const sema::Model& model) {
     case RuntimeFault::Kind::kSubscript:
       return fmt::format("subscript {} of '{}' is outside its bounds, 1 to {}", f.value,
                          array_name(f.where), f.bound);
+    case RuntimeFault::Kind::kIntegerDivide:
+      return fmt::format("INTEGER division by zero ({:.10g}/0)", f.value);
     case RuntimeFault::Kind::kImplicit: {
       const sema::ImplicitLoop& loop = model.implicit_loops.at(static_cast<size_t>(f.where));
       std::string names = model.symbols[loop.output].name;

@@ -59,10 +59,13 @@ inline double PowInt(double x, double n_real) {
   return negative ? A::Div(1.0, result) : result;
 }
 
-inline double IntegerDivide(double a, double b) {
-  // FORTRAN INTEGER division truncates toward zero; division by zero is left to
-  // produce Inf/NaN so that the driver reports the statement.
-  return std::trunc(a / b);
+/// FORTRAN INTEGER division truncates toward zero. An INTEGER has no infinity: division by
+/// zero gives NaN (so that the driver finds the statement) and records the fault.
+inline double IntegerDivide(double a, double b, Runtime* rt) {
+  if (b != 0) return std::trunc(a / b);
+  if (rt != nullptr && rt->fault.kind == RuntimeFault::Kind::kNone)
+    rt->fault = {RuntimeFault::Kind::kIntegerDivide, -1, a, 0};
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 inline double Truth(bool b) { return b ? 1.0 : 0.0; }
@@ -742,7 +745,7 @@ template <class A>
       s[in.dst] = A::Div(a, s[in.b]);
       break;
     case Opcode::kIDiv:
-      s[in.dst] = IntegerDivide(a, s[in.b]);
+      s[in.dst] = IntegerDivide(a, s[in.b], rt);
       break;
     case Opcode::kPow:
       s[in.dst] = std::pow(a, s[in.b]);

@@ -164,9 +164,9 @@ struct MemoryCell {
 /// A run-time error inside the program: a variable subscript out of bounds, or an
 /// implicit loop that did not converge. The first one of a run is kept.
 struct RuntimeFault {
-  enum class Kind { kNone, kSubscript, kImplicit } kind = Kind::kNone;
+  enum class Kind { kNone, kSubscript, kImplicit, kIntegerDivide } kind = Kind::kNone;
   int32_t where = -1;  ///< kSubscript: the array's first element slot; kImplicit: loop index
-  double value = 0;    ///< the subscript; for a loop, Y at the last iteration
+  double value = 0;    ///< the subscript; for a loop, Y at the last iteration; the dividend
   double bound = 0;    ///< kSubscript: the size; kImplicit: the error bound ERROR
 };
 

@@ -108,7 +108,7 @@ E = {
   # at 0, 0.5, ..., 3), and I = 4 in TERMINAL; A has 3 elements.
   'store_out_of_bounds': [(10, 1, 'error', "run 1: simulation failed at TIME = 3: subscript 4 "
                            "of 'A' is outside its bounds, 1 to 3",
-                           [(7, 7, "'A(I)' becomes NaN here")])],
+                           [(7, 7, "in 'A(I)'")])],
   'terminal_store_bounds': [(9, 1, 'error', "run 1: TERMINAL failed: subscript 4 of 'A' is "
                              "outside its bounds, 1 to 3", [(7, 4, "in 'A(I)'")])],
   # F = X*X + 1 > X for every X: no root, so INITIAL stops after 100 iterations.
@@ -1036,7 +1036,7 @@ E.update({
   'runtime_subscript_variable': [
     (12, 1, 'error', "run 1: simulation failed at TIME = 0.851413: subscript 4 of 'A' is "
                     'outside its bounds, 1 to 3',
-     [(7, 7, "'Z' becomes NaN here")]),
+     [(7, 7, "in 'Z'")]),
   ],
   'param_list_continued': [
     (3, 4, 'error', 'expected number',
@@ -1349,6 +1349,24 @@ EXIT.update({
     'fortran_infinite_loop': 1, 'timer_prdel_not_divisor': 0, 'timer_prdel_above_fintim': 0,
     'timer_delt_above_prdel': 0,
 })
+# -- the cause of a failure, and cards that would otherwise say nothing --
+E.update({
+  'function_no_name': [
+    (2, 10, 'error', "expected the table's name between FUNCTION and '='", []),
+  ],
+  # I = 0, so J = 1/I divides an INTEGER by zero: no infinity, the division is the cause.
+  'runtime_integer_division_zero': [
+    (7, 1, 'error', 'run 1: simulation failed at TIME = 0: INTEGER division by zero (1/0)',
+     [(4, 4, "in 'J'")]),
+  ],
+  # X*X + 1 = X has no real root once the STEP is 1, from TIME 0.5 on.
+  'runtime_impl_dynamic_fails': [
+    (7, 1, 'error', "run 1: simulation failed at TIME = 0.5: the implicit loop of 'X' (IMPL at "
+                    'line 2: X, F) did not converge to the error bound 1e-06 in 100 iterations',
+     [(2, 4, "in implicit loop of 'X'")]),
+  ],
+})
+EXIT.update({'runtime_integer_division_zero': 1, 'runtime_impl_dynamic_fails': 1})
 # -- end of diagnostics --
 
 

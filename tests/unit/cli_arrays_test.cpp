@@ -93,7 +93,7 @@ TEST(Arrays, ANonConvergentImplicitLoopStopsTheRunNamingItsStatements) {
             "bound 1e-06 in 100 iterations\n"
             "    9 | END\n"
             "      | ^\n"
-            "tests/golden/implicit_fails.csmp:4:4: note: implicit loop of 'X' becomes NaN here\n"
+            "tests/golden/implicit_fails.csmp:4:4: note: in implicit loop of 'X'\n"
             "    4 |    X = IMPL(1.0, 1.0E-6, F)\n"
             "      |    ^\n");
 }
@@ -106,7 +106,7 @@ TEST(Arrays, AVariableSubscriptOutOfBoundsStopsTheRun) {
                        "its bounds, 1 to 3"),
             std::string::npos)
       << o.err;
-  EXPECT_NE(o.err.find("subscript_runtime.csmp:8:4: note: 'X' becomes NaN here"), std::string::npos)
+  EXPECT_NE(o.err.find("subscript_runtime.csmp:8:4: note: in 'X'"), std::string::npos)
       << o.err;
   Csv csv = ParseCsv(o.out);
   ASSERT_GE(csv.rows.size(), 3u);
