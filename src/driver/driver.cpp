@@ -321,6 +321,15 @@ void RunExecutor::AddFortranError(Diagnostic& d) {
 std::string RunExecutor::ReportFailure(const sema::RunSpec& run, const solve::Result& r,
                                        const ModelSystem& system) {
   auto [time, why] = SplitSolverMessage(r.message, r.t_end);
+  if (!system.failed() && r.bad_state >= 0) {  // a step's update left a state without a value
+    const sema::Symbol& s = model_.symbols[prog_.state_slots[static_cast<size_t>(r.bad_state)]];
+    std::string what = fmt::format("state '{}' is {}", s.name, ShowValue(r.bad_value));
+    Diagnostic& d = diag_.Error(
+        run.end_loc,
+        fmt::format("run {}: simulation failed at TIME = {:.6g}: {}", run.index, time, what));
+    DiagnosticSink::AddNote(d, s.defined_at, fmt::format("'{}' is integrated here", s.name));
+    return what;
+  }
   if (!system.failed()) {
     Diagnostic& d = diag_.Error(
         run.end_loc,

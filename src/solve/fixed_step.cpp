@@ -285,6 +285,11 @@ Result FixedRun::Run() {
     if (!AllFinite(y_.data(), y_.size())) {
       result_.message =
           fmt::format("at TIME = {:.10g}: a state variable is NaN or infinite", t_next);
+      for (size_t i = 0; i < y_.size() && result_.bad_state < 0; ++i)
+        if (!std::isfinite(y_[i])) {
+          result_.bad_state = static_cast<int>(i);
+          result_.bad_value = y_[i];
+        }
       return Finish(Result::Status::kFailed, t_next);
     }
     int root = -1;

@@ -149,7 +149,11 @@ bool AdaptiveRun::Setup() {
                                         relerr_.size(), abserr_.size(), n));
     return false;
   }
-  cb_ = CallbackData{&system_, n, relerr_.data(), abserr_.data(), false, 0, {}, {}};
+  cb_ = CallbackData{};
+  cb_.system = &system_;
+  cb_.n = n;
+  cb_.relerr = relerr_.data();
+  cb_.abserr = abserr_.data();
   // The runs of a sweep on one thread reuse one SUNDIALS memory per method and size:
   // the next run rebinds it and ReInits it (Restart) instead of creating it afresh.
   Reused& r = ThisThreadsSolver();
@@ -216,6 +220,8 @@ bool AdaptiveRun::Fail(double t_reached) {
   if (cb_.rhs_failed) {
     const double t = std::isnan(cb_.fail_time) ? t_reached : cb_.fail_time;
     result_.message = fmt::format("at TIME = {:.10g}: {}", t, cb_.fail_reason);
+    result_.bad_state = cb_.fail_state;
+    result_.bad_value = cb_.fail_value;
     return false;
   }
   const double h = StepInMessage(cb_.solver_message);

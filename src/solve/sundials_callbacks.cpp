@@ -31,9 +31,18 @@ int Fail(CallbackData& cb, double t, const char* reason) {
 int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   CallbackData& cb = Data(user_data);
   if (cb.rhs_failed) return -1;
-  const char* why = EvaluateDerivatives(*cb.system, t, N_VGetArrayPointer_Serial(y),
-                                        N_VGetArrayPointer_Serial(ydot), cb.n);
-  return why == nullptr ? 0 : Fail(cb, t, why);
+  const double* yv = N_VGetArrayPointer_Serial(y);
+  const char* why = EvaluateDerivatives(*cb.system, t, yv, N_VGetArrayPointer_Serial(ydot), cb.n);
+  if (why == nullptr) return 0;
+  if (!cb.rhs_failed) {  // name the state when a step's update left one without a value
+    for (size_t i = 0; i < cb.n && cb.fail_state < 0; ++i) {
+      if (!std::isfinite(yv[i])) {
+        cb.fail_state = static_cast<int>(i);
+        cb.fail_value = yv[i];
+      }
+    }
+  }
+  return Fail(cb, t, why);
 }
 
 int RootCallback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {

@@ -1367,6 +1367,15 @@ E.update({
   ],
 })
 EXIT.update({'runtime_integer_division_zero': 1, 'runtime_impl_dynamic_fails': 1})
+E.update({
+  # FINTIM = 1E300 with the defaults: the steps grow until an update overflows; the state
+  # that lost its value is named.
+  'timer_fintim_huge': [
+    (4, 1, 'error', "run 1: simulation failed at TIME = 3e+292: state 'Y' is +Inf",
+     [(2, 4, "'Y' is integrated here")]),
+  ],
+})
+EXIT.update({'timer_fintim_huge': 1})
 # -- end of diagnostics --
 
 
