@@ -231,12 +231,15 @@ void RunExecutor::WarnClamps(const sema::RunSpec& run) {
   for (size_t i = 0; i < rt_.tables.size(); ++i) {
     const eval::TableRuntime& t = rt_.tables[i];
     if (!t.clamped) continue;
-    diag_.Warning(
-        run.tables[i].loc,
+    // Said at the call that went outside (a table can have several), the table beside it.
+    const SourceLoc* call = eval::TableCallAt(prog_, t.clamp_at);
+    Diagnostic& d = diag_.Warning(
+        call ? *call : run.tables[i].loc,
         fmt::format("run {}: input {:.6g} to FUNCTION {} is {} its range [{:.6g}, "
                     "{:.6g}] at TIME = {:.6g}; the {} value is used",
                     run.index, t.clamp_input, model_.tables[i], t.above ? "above" : "below",
                     t.x.front(), t.x.back(), t.clamp_time, t.above ? "last" : "first"));
+    if (call) DiagnosticSink::AddNote(d, run.tables[i].loc, "the table is given here");
   }
 }
 

@@ -326,6 +326,7 @@ int32_t Compiler::EmitCall(const Expr& e, int32_t dst) {
     case Builtin::kNlfgen: {
       int32_t a = Emit(e.args[0], -1);
       if (dst < 0) dst = Temp();
+      block_->table_calls.emplace_back(static_cast<int32_t>(block_->code.size()), e.loc);
       block_->code.push_back({e.builtin == Builtin::kAfgen ? Opcode::kAfgen : Opcode::kNlfgen, dst,
                               a, e.table, prog_.time_slot});
       return dst;

@@ -65,6 +65,16 @@ std::string DescribeFault(const RuntimeFault& f, const sema::Model& model) {
   return "";
 }
 
+const SourceLoc* TableCallAt(const Program& p, const Instr* at) {
+  for (const Block* b : {&p.initial, &p.ics, &p.breakpoints, &p.dynamic, &p.terminal, &p.finish}) {
+    if (b->code.empty() || at < b->code.data() || at >= b->code.data() + b->code.size()) continue;
+    const auto pc = static_cast<int32_t>(at - b->code.data());
+    for (const auto& [call_pc, loc] : b->table_calls)
+      if (call_pc == pc) return &loc;
+  }
+  return nullptr;
+}
+
 double InterpolateLinear(const TableRuntime& t, double x) {
   if (x <= t.x.front()) return t.y.front();
   if (x >= t.x.back()) return t.y.back();

@@ -89,7 +89,7 @@ inline bool SwitchedOn(double t, double p, double interval_end) {
 }
 
 /// Records the first input outside the range and returns the end value, or false.
-bool Clamp(TableRuntime& t, double v, double time, double& out) {
+bool Clamp(TableRuntime& t, const Instr& in, double v, double time, double& out) {
   bool below = v < t.x.front();
   if (!below && !(v > t.x.back())) return false;
   if (!t.clamped) {
@@ -97,6 +97,7 @@ bool Clamp(TableRuntime& t, double v, double time, double& out) {
     t.above = !below;
     t.clamp_time = time;
     t.clamp_input = v;
+    t.clamp_at = &in;
   }
   out = below ? t.y.front() : t.y.back();
   return true;
@@ -107,7 +108,7 @@ double TableValue(const Instr& in, const double* s, Runtime* rt) {
   const double v = s[in.a];
   double out;
   if (std::isnan(v)) return v;
-  if (Clamp(t, v, s[in.c], out)) return out;
+  if (Clamp(t, in, v, s[in.c], out)) return out;
   return in.op == Opcode::kAfgen ? InterpolateLinear(t, v) : InterpolateQuadratic(t, v);
 }
 

@@ -91,6 +91,8 @@ struct Block {
   std::vector<StatementMark> marks;
   std::vector<UserCall> calls;       ///< operands of kCallUser
   std::vector<JumpUnit> jump_units;  ///< procedural blocks; empty: straight-line code
+  /// The AFGEN/NLFGEN calls: the pc of each and where the deck calls it (a clamp's warning).
+  std::vector<std::pair<int32_t, SourceLoc>> table_calls;
 };
 
 /// A switch of DYNAMIC whose mode the adaptive methods lock between switching events:
@@ -145,6 +147,7 @@ struct TableRuntime {
   bool above = false;        ///< the first such input was above the range
   double clamp_time = 0;     ///< TIME of the first such evaluation
   double clamp_input = 0;
+  const Instr* clamp_at = nullptr;  ///< the call of that evaluation (Block::table_calls)
 };
 
 /// The memory of one memory-block call (DELAY, ZHOLD, DERIV, GAUSS, RNDGEN, PULSE, IMPULS,
@@ -237,6 +240,10 @@ struct Runtime {
 /// The fault in words: "subscript 12 of 'A' is outside 1 to 10", "the implicit loop of
 /// 'Y' (...) did not converge in 100 iterations ...".
 std::string DescribeFault(const RuntimeFault& f, const sema::Model& model);
+
+/// Where the deck calls the AFGEN/NLFGEN instruction `at` of `p` (TableRuntime::clamp_at),
+/// or nullptr when it is none of p's.
+const SourceLoc* TableCallAt(const Program& p, const Instr* at);
 
 /// AFGEN: linear interpolation, clamped to the end values outside the range.
 double InterpolateLinear(const TableRuntime& t, double x);

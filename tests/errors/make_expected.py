@@ -1376,6 +1376,15 @@ E.update({
   ],
 })
 EXIT.update({'timer_fintim_huge': 1})
+E.update({
+  # TAB covers TIME 0 to 0.5 and the run goes on to 1: said once, at the call.
+  'afgen_out_of_range': [
+    (3, 20, 'warning', 'run 1: input 0.54836 to FUNCTION TAB is above its range [0, 0.5] at '
+                       'TIME = 0.54836; the last value is used',
+     [(2, 1, 'the table is given here')]),
+  ],
+})
+EXIT.update({'afgen_out_of_range': 0})
 # -- end of diagnostics --
 
 

@@ -79,14 +79,19 @@ TEST(Blocks, FunctionTablesChangeBetweenRuns) {
     EXPECT_NEAR(csv.Value(i, "Y"), lin, 1e-14) << "row " << i;
     EXPECT_NEAR(csv.Value(i, "Z"), quad, 1e-14) << "row " << i;
   }
-  // One warning per table and run, naming the table and the first TIME it happened,
-  // although the input is outside the range at many evaluations of both runs.
-  EXPECT_NE(o.err.find("4:1: warning: run 1: input -1 to FUNCTION G is below its range [0, 4] "
-                       "at TIME = 0; the first value is used"),
+  // One warning per table and run, at the call (6:8), naming the table and the first TIME it
+  // happened, although the input is outside the range at many evaluations of both runs; the
+  // note shows the table of that run.
+  EXPECT_NE(o.err.find("6:8: warning: run 1: input -1 to FUNCTION G is below its range [0, 4] "
+                       "at TIME = 0; the first value is used\n"),
             std::string::npos)
       << o.err;
-  EXPECT_NE(o.err.find("12:1: warning: run 2: input -1 to FUNCTION G is below"), std::string::npos)
+  EXPECT_NE(o.err.find("6:8: warning: run 2: input -1 to FUNCTION G is below"), std::string::npos)
       << o.err;
+  const size_t run2 = o.err.find("warning: run 2:");
+  ASSERT_NE(run2, std::string::npos);
+  EXPECT_NE(o.err.find("4:1: note: the table is given here"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("12:1: note: the table is given here", run2), std::string::npos) << o.err;
   size_t count = 0;
   for (size_t p = o.err.find("warning:"); p != std::string::npos; p = o.err.find("warning:", p + 1))
     ++count;
