@@ -72,6 +72,8 @@ void ProceduralBuilder::Open(Segment segment, int section, SourceLoc loc, bool p
   unnumbered_format_ = false;
   returns_.clear();
   outputs_.clear();
+  computed_.clear();
+  header_outputs_.clear();
 }
 
 void ProceduralBuilder::OpenNosort(Segment segment, int section, SourceLoc loc) {
@@ -87,13 +89,32 @@ void ProceduralBuilder::OpenProcedure(const ast::HeaderStatement& h, Segment seg
   for (const ast::Identifier& in : h.inputs) {
     u.uses.push_back({ctx_.Intern(in.name), in.loc.valid() ? in.loc : loc});
   }
-  for (const ast::Identifier& out : h.outputs) AddOutput(ctx_.Intern(out.name));
+  for (const ast::Identifier& out : h.outputs) {
+    AddOutput(ctx_.Intern(out.name), false);
+    header_outputs_.emplace_back(&out, out.loc.valid() ? out.loc : loc);
+  }
   // The header's inputs are read by the block: the symbol pass checks them.
   Note(kNoSymbol, loc, loc, u.uses);
 }
 
-void ProceduralBuilder::AddOutput(SymbolId id) {
+void ProceduralBuilder::AddOutput(SymbolId id, bool computed) {
+  if (computed) computed_.insert(id);
   if (outputs_.insert(id).second) Unit().block.outputs.push_back(id);
+}
+
+/// A header output no statement computes would keep 0 for ever without a word (a MACRO's
+/// is an error too). An array output counts as computed when any element is.
+void ProceduralBuilder::CheckHeaderOutputs() {
+  for (const auto& [id, loc] : header_outputs_) {
+    bool computed = computed_.count(ctx_.Intern(id->name)) != 0;
+    if (const ArrayInfo* arr = ctx_.FindArray(id->name); arr != nullptr && !computed) {
+      for (SymbolId e = arr->base; e < arr->base + arr->size && !computed; ++e)
+        computed = computed_.count(e) != 0;
+    }
+    if (computed) continue;
+    ctx_.diag.Error(loc, fmt::format("output '{}' of PROCEDURE '{}' is not computed in its body",
+                                     id->name, Unit().block.name));
+  }
 }
 
 size_t ProceduralBuilder::Emit(ProcStatement ps) {
@@ -529,6 +550,7 @@ void ProceduralBuilder::Close() {
     sts[ref.statement].jumps[ref.slot] = static_cast<int>(it->second.first);
   }
   CloseIo();
+  CheckHeaderOutputs();
   unit_ = -1;
 }
 

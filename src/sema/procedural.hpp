@@ -75,7 +75,9 @@ class ProceduralBuilder {
   size_t Emit(ProcStatement ps);
   /// Records what a statement defines and reads for the symbol pass.
   void Note(SymbolId target, SourceLoc target_loc, SourceLoc loc, const std::vector<Use>& uses);
-  void AddOutput(SymbolId id);
+  /// `computed`: a statement of the body gives it a value (a header output is not, yet).
+  void AddOutput(SymbolId id, bool computed = true);
+  void CheckHeaderOutputs();
 
   Context& ctx_;
   int unit_ = -1;
@@ -91,6 +93,9 @@ class ProceduralBuilder {
   std::vector<size_t> returns_;        ///< RETURN statements: jumps to the block's end
   int label_ = 0;                      ///< the statement number of the statement being added
   std::set<SymbolId> outputs_;         ///< the open block's outputs, for AddOutput
+  std::set<SymbolId> computed_;        ///< the names its statements give a value
+  /// A PROCEDURE's header outputs and the name's card, each checked at ENDPRO.
+  std::vector<std::pair<const ast::Identifier*, SourceLoc>> header_outputs_;
 };
 
 }  // namespace csmp::sema::detail

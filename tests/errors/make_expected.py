@@ -1385,6 +1385,11 @@ E.update({
   ],
 })
 EXIT.update({'afgen_out_of_range': 0})
+E.update({
+  'procedure_output_not_computed': [
+    (3, 14, 'error', "output 'W' of PROCEDURE 'CLIP' is not computed in its body", []),
+  ],
+})
 # -- end of diagnostics --
 
 
