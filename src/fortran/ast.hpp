@@ -104,6 +104,7 @@ struct Unit {
   std::vector<std::string> dummies;
   std::vector<SourceLoc> dummy_locs;
   std::vector<Stmt> body;  ///< END included
+  bool incomplete = false;  ///< a statement of the body had an error and is not in it
 };
 
 }  // namespace csmp::fortran::ast

@@ -2,10 +2,13 @@
 // statement numbers (defined once, jumps to executable statements, WRITE to a
 // FORMAT) and the DO ranges (terminal after its DO, nested ranges end no later
 // than the outer ones, several DOs may share one terminal) and links jumps.
+#include <algorithm>
+
 #include "fortran/compiler.hpp"
 
 namespace csmp::fortran {
 
+using ast::Expr;
 using ast::Stmt;
 using prog::Instr;
 using prog::InstrOp;
@@ -16,6 +19,25 @@ namespace {
 bool EndsFlow(SK k) {
   return k == SK::kGoto || k == SK::kComputedGoto || k == SK::kArithIf || k == SK::kReturn ||
          k == SK::kStop || k == SK::kDo || k == SK::kEnd;
+}
+
+/// Whether `st` can give `name` a value: an assignment to it, a DO on it, or a CALL
+/// that passes it (a subroutine may set its arguments).
+bool Sets(const Stmt& st, const std::string& name) {
+  switch (st.kind) {
+    case SK::kAssign:
+      return st.lhs.kind == Expr::Kind::kName && st.lhs.name == name;
+    case SK::kDo:
+      return st.name == name;
+    case SK::kCall:
+      for (const Expr& a : st.args)
+        if (a.kind == Expr::Kind::kName && a.name == name) return true;
+      return false;
+    case SK::kLogicalIf:
+      return st.body && Sets(*st.body, name);
+    default:
+      return false;
+  }
 }
 
 }  // namespace
@@ -34,6 +56,12 @@ void UnitCompiler::CompileBody() {
   for (const auto& d : open_dos_)
     Fail(d.loc, "DO " + std::to_string(d.label) + ": statement " + std::to_string(d.label) +
                     " does not follow it in " + src_.name);
+  // A FUNCTION returns the value last given to its name; without one it returns nothing.
+  if (src_.kind == UnitKind::kFunction && !src_.incomplete &&
+      std::none_of(src_.body.begin(), src_.body.end(),
+                   [&](const Stmt& st) { return Sets(st, src_.name); }))
+    Fail(src_.loc, "FUNCTION " + src_.name + " never assigns a value to " + src_.name +
+                       ", which is what it returns");
   if (u().code.empty() || u().code.back().op != InstrOp::kReturn) {
     Instr ret;
     ret.op = InstrOp::kReturn;

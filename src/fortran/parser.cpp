@@ -364,7 +364,10 @@ bool ParseUnits(const std::vector<Statement>& statements, std::vector<ast::Unit>
       continue;
     }
     Stmt stmt;
-    if (!StatementParser(st, diag).Parse(0, stmt, false)) continue;
+    if (!StatementParser(st, diag).Parse(0, stmt, false)) {
+      units.back().incomplete = true;
+      continue;
+    }
     bool end = stmt.kind == Kind::kEnd;
     units.back().body.push_back(std::move(stmt));
     if (end) open = false;

@@ -1390,6 +1390,16 @@ E.update({
     (3, 14, 'error', "output 'W' of PROCEDURE 'CLIP' is not computed in its body", []),
   ],
 })
+E.update({
+  'fortran_builtin_name': [
+    (6, 7, 'error', "a FUNCTION cannot be named 'SQRT', the name of a built-in function: the "
+                    "model's calls of SQRT would not reach it",
+     []),
+  ],
+  'fortran_function_no_result': [
+    (6, 7, 'error', 'FUNCTION RATE never assigns a value to RATE, which is what it returns', []),
+  ],
+})
 # -- end of diagnostics --
 
 
