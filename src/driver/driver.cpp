@@ -441,17 +441,20 @@ bool RunExecutor::SegmentOk(const sema::RunSpec& run, const char* segment, const
     if (bad) DiagnosticSink::AddNote(d, bad->loc, fmt::format("in {}", bad->what));
     return false;
   }
+  // A failed CALL leaves NaN in its block's flag, which looks like a runaway loop: the
+  // subprogram's own error is the cause.
+  if (opt_.fortran && opt_.fortran->error()) {
+    const fortran::RunStatus& e = *opt_.fortran->error();
+    Diagnostic& d = diag_.Error(run.end_loc, fmt::format("run {}: {} failed: {}", run.index, segment,
+                                                         fortran::ToDiagnostic(e).message));
+    DiagnosticSink::AddNote(d, e.loc, "the subprogram fails here");
+    if (runaway != nullptr) DiagnosticSink::AddNote(d, runaway->loc, "in the block that begins here");
+    return false;
+  }
   if (runaway != nullptr) {
     Diagnostic& d = diag_.Error(
         run.end_loc, fmt::format("run {}: {} failed: {}", run.index, segment, runaway->what));
     DiagnosticSink::AddNote(d, runaway->loc, "the block begins here");
-    return false;
-  }
-  if (opt_.fortran && opt_.fortran->error()) {
-    Diagnostic& d = diag_.Error(
-        run.end_loc, fmt::format("run {}: a FORTRAN subprogram failed in {}", run.index, segment));
-    d.notes.push_back(fortran::ToDiagnostic(*opt_.fortran->error()));
-    d.notes.back().severity = Severity::kNote;
     return false;
   }
   // A NaN or an infinity is no value: the segment failed at the first statement giving one

@@ -195,7 +195,11 @@ struct Runner {
   size_t next = 0;
   std::string rec;
 
-  std::string Edit(const FormatItem& it, const IoValue& v) const {
+  long mismatch = -1;  ///< the first value edited by a descriptor of the other type
+
+  std::string Edit(const FormatItem& it, const IoValue& v) {
+    if (mismatch < 0 && (it.kind == FormatItem::Kind::kInt) != v.is_integer)
+      mismatch = static_cast<long>(next) - 1;
     switch (it.kind) {
       case FormatItem::Kind::kInt:
         return EditInteger(v.value, it.width);
@@ -294,9 +298,10 @@ std::string EditExp(double v, int w, int d) {
   return Fit(s, w);
 }
 
-bool FormatRecords(const Format& format, std::span<const IoValue> values,
-                   std::vector<std::string>& records) {
-  Runner run{values, records, 0, {}};
+namespace {
+
+bool Run(Runner& run, const Format& format, std::vector<std::string>& records) {
+  const std::span<const IoValue> values = run.values;
   const auto& items = format.items;
   if (!run.RunList(items) || run.next == values.size()) {
     records.push_back(run.rec);
@@ -316,6 +321,21 @@ bool FormatRecords(const Format& format, std::span<const IoValue> values,
       return true;
     }
   }
+}
+
+}  // namespace
+
+bool FormatRecords(const Format& format, std::span<const IoValue> values,
+                   std::vector<std::string>& records) {
+  Runner run{values, records, 0, {}, -1};
+  return Run(run, format, records);
+}
+
+long FirstTypeMismatch(const Format& format, std::span<const IoValue> values) {
+  std::vector<std::string> records;
+  Runner run{values, records, 0, {}, -1};
+  Run(run, format, records);
+  return run.mismatch;
 }
 
 }  // namespace csmp::fortran

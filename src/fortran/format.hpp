@@ -43,6 +43,11 @@ struct IoValue {
 bool FormatRecords(const Format& format, std::span<const IoValue> values,
                    std::vector<std::string>& records);
 
+/// The index of the first value that `format` would edit with a descriptor of the other
+/// type (an I edit for a REAL value, an F or E edit for an INTEGER one), or -1. FORTRAN IV
+/// does not convert: such a WRITE prints nonsense, so it is an error.
+long FirstTypeMismatch(const Format& format, std::span<const IoValue> values);
+
 /// The edited fields, exposed for tests: Iw, Fw.d, Ew.d (asterisks when the
 /// value does not fit).
 std::string EditInteger(double v, int w);

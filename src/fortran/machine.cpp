@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "base/s360_float.hpp"
 #include "fortran/intrinsics.hpp"
 
@@ -347,6 +349,15 @@ void Machine::WriteStmt(prog::Unit& u, const prog::Write& w) {
   u.io_buffer.clear();
   Collect(u, w.items, w.loc);
   std::vector<std::string> records;
+  if (long k = FirstTypeMismatch(u.formats[w.format], u.io_buffer); k >= 0) {
+    const bool integer = u.io_buffer[static_cast<size_t>(k)].is_integer;
+    Error(u, w.loc,
+          fmt::format("FORMAT {} edits value {} of this WRITE, {}", w.format_label, k + 1,
+                      integer ? "an INTEGER, with an F or E descriptor (they are for REAL "
+                                "values; use I)"
+                              : "a REAL, with an I descriptor (it is for INTEGER values; use F "
+                                "or E)"));
+  }
   if (!FormatRecords(u.formats[w.format], u.io_buffer, records))
     Error(u, w.loc,
           "FORMAT " + std::to_string(w.format_label) +

@@ -78,6 +78,7 @@ class ProceduralBuilder {
   /// `computed`: a statement of the body gives it a value (a header output is not, yet).
   void AddOutput(SymbolId id, bool computed = true);
   void CheckHeaderOutputs();
+  void CheckEditTypes(size_t write, int label, const fortran::Format& format);
 
   Context& ctx_;
   int unit_ = -1;

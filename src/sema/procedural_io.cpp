@@ -268,6 +268,35 @@ void ProceduralBuilder::Dimension(const ast::FortranStatement& f, SourceLoc loc)
                                    f.text.substr(b, e - b)));
 }
 
+/// A WRITE whose list is known before the run (no implied DO): each item's type against
+/// the descriptor that edits it. With an implied DO the count is known only at run time.
+void ProceduralBuilder::CheckEditTypes(size_t write, int label, const fortran::Format& format) {
+  const auto& sts = Unit().block.statements;
+  size_t begin = write;
+  while (begin > 0 && sts[begin].kind != Kind::kWriteBegin) --begin;
+  std::vector<fortran::IoValue> values;
+  std::vector<const ProcStatement*> items;
+  for (size_t i = begin + 1; i < write; ++i) {
+    if (sts[i].kind != Kind::kWriteItem) return;
+    values.push_back({0.0, sts[i].value.integer});
+    items.push_back(&sts[i]);
+  }
+  const long k = fortran::FirstTypeMismatch(format, values);
+  if (k < 0) return;
+  const ProcStatement& item = *items[static_cast<size_t>(k)];
+  const std::string what = item.value.kind == ExprKind::kSymbol
+                               ? fmt::format("'{}'", ctx_.model.symbols[item.value.symbol].name)
+                               : std::string("this value");
+  ctx_.diag.Error(item.loc,
+                  item.value.integer
+                      ? fmt::format("FORMAT {} edits {}, an INTEGER (FIXED), with an F or E "
+                                    "descriptor: they are for REAL values; use I",
+                                    label, what)
+                      : fmt::format("FORMAT {} edits {}, a REAL, with an I descriptor: it is for "
+                                    "INTEGER (FIXED) values; use F or E",
+                                    label, what));
+}
+
 void ProceduralBuilder::CloseIo() {
   auto& sts = Unit().block.statements;
   for (size_t r : returns_) sts[r].jumps = {static_cast<int>(sts.size())};
@@ -276,10 +305,13 @@ void ProceduralBuilder::CloseIo() {
     if (it != formats_.end()) {
       if (it->second < 0) continue;
       sts[ref.statement].format = it->second;
-      if (ref.slot > 0 && !HasDataEdit(ctx_.model.formats[static_cast<size_t>(it->second)].items))
+      const fortran::Format& format = ctx_.model.formats[static_cast<size_t>(it->second)];
+      if (ref.slot > 0 && !HasDataEdit(format.items))
         ctx_.diag.Error(ref.loc, fmt::format("FORMAT {} has no I, F or E edit for the values of "
                                              "this WRITE",
                                              ref.label));
+      else if (ref.slot > 0)
+        CheckEditTypes(ref.statement, ref.label, format);
       continue;
     }
     auto other = labels_.find(ref.label);

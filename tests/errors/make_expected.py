@@ -1400,6 +1400,23 @@ E.update({
     (6, 7, 'error', 'FUNCTION RATE never assigns a value to RATE, which is what it returns', []),
   ],
 })
+E.update({
+  'format_i_for_real': [
+    (4, 19, 'error', "FORMAT 10 edits 'Y', a REAL, with an I descriptor: it is for INTEGER "
+                     '(FIXED) values; use F or E',
+     []),
+  ],
+  'fortran_write_edit_type': [
+    (6, 1, 'error', 'run 1: TERMINAL failed: in SHOW: FORMAT 10 edits value 1 of this WRITE, a '
+                    'REAL, with an I descriptor (it is for INTEGER values; use F or E)',
+     [(9, 7, 'the subprogram fails here'), (4, 7, 'in the block that begins here')]),
+  ],
+  'fortran_call_fails_in_terminal': [
+    (6, 1, 'error', 'run 1: TERMINAL failed: in SHOW: SQRT of a negative argument',
+     [(9, 11, 'the subprogram fails here'), (4, 7, 'in the block that begins here')]),
+  ],
+})
+EXIT.update({'fortran_write_edit_type': 1, 'fortran_call_fails_in_terminal': 1})
 # -- end of diagnostics --
 
 
