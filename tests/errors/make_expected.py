@@ -1417,6 +1417,13 @@ E.update({
   ],
 })
 EXIT.update({'fortran_write_edit_type': 1, 'fortran_call_fails_in_terminal': 1})
+E.update({
+  'nosort_computed_goto_real': [
+    (5, 23, 'error', 'the index of a computed GO TO must be INTEGER (a FIXED name or an integer '
+                     'expression)',
+     []),
+  ],
+})
 # -- end of diagnostics --
 
 
