@@ -12,7 +12,10 @@
 #include <deque>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <queue>
+#include <set>
+#include <tuple>
 
 #include "sema/context.hpp"
 
@@ -316,9 +319,51 @@ std::vector<Equation> SegmentOrder(Context& ctx, Segment segment) {
   return out;
 }
 
+/// Where a statement runs within its segment: sorted section k and its PROCEDUREs, then
+/// the NOSORT sections that follow section k, in deck order.
+using RunPosition = std::tuple<int, int, size_t>;
+
+RunPosition PositionOf(const Context& ctx, int section, int unit) {
+  if (unit < 0 || ctx.units[static_cast<size_t>(unit)].block.procedure) return {section, 0, 0};
+  return {section, 1, static_cast<size_t>(unit)};
+}
+
+/// A NOSORT section that reads a name which only a later statement of its segment computes
+/// sees the value of the evaluation before (0 at the first): legal CSMP, and at times meant
+/// as a memory, but more often a section in the wrong place, so it is a warning.
+void WarnNosortReadingLater(Context& ctx, Segment segment) {
+  std::map<SymbolId, std::pair<RunPosition, SourceLoc>> first;  // the earliest definition
+  for (const PendingEquation& eq : ctx.equations) {
+    if (eq.segment != segment || eq.dropped || eq.integrator || eq.target == kNoSymbol) continue;
+    const RunPosition at = PositionOf(ctx, eq.section, eq.unit);
+    auto [it, inserted] = first.try_emplace(eq.target, at, eq.target_loc);
+    if (!inserted && at < it->second.first) it->second = {at, eq.target_loc};
+  }
+  for (size_t k = 0; k < ctx.units.size(); ++k) {
+    const PendingUnit& u = ctx.units[k];
+    if (u.segment != segment || u.block.procedure) continue;
+    const RunPosition reader = PositionOf(ctx, u.section, static_cast<int>(k));
+    std::set<SymbolId> said;
+    for (const Use& use : u.uses) {
+      auto it = first.find(use.symbol);
+      if (it == first.end() || !(reader < it->second.first) || use.past) continue;
+      if (!said.insert(use.symbol).second) continue;
+      const std::string& name = ctx.model.symbols[use.symbol].name;
+      Diagnostic& d = ctx.diag.Warning(
+          use.loc, fmt::format("'{}' is read here before {} computes it: a NOSORT section runs "
+                               "where it stands, so it sees the value of the evaluation before "
+                               "(0 at the first)",
+                               name, segment == Segment::kInitial ? "INITIAL" : "DYNAMIC"));
+      DiagnosticSink::AddNote(d, it->second.second, fmt::format("'{}' is computed here", name));
+    }
+  }
+}
+
 }  // namespace
 
 void SortSegments(Context& ctx) {
+  WarnNosortReadingLater(ctx, Segment::kInitial);
+  WarnNosortReadingLater(ctx, Segment::kDynamic);
   ctx.model.initial = SegmentOrder(ctx, Segment::kInitial);
   ctx.model.dynamic = SegmentOrder(ctx, Segment::kDynamic);
   ctx.model.terminal = SegmentOrder(ctx, Segment::kTerminal);

@@ -1424,6 +1424,15 @@ E.update({
      []),
   ],
 })
+E.update({
+  'nosort_reads_later': [
+    (4, 15, 'warning', "'W' is read here before DYNAMIC computes it: a NOSORT section runs where "
+                       'it stands, so it sees the value of the evaluation before (0 at the '
+                       'first)',
+     [(6, 4, "'W' is computed here")]),
+  ],
+})
+EXIT.update({'nosort_reads_later': 0})
 # -- end of diagnostics --
 
 
