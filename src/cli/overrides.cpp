@@ -33,6 +33,7 @@ bool ReadCardNumber(const std::string& text, double& value, std::string& why) {
 bool ParseSetValues(const std::vector<std::string>& sets, std::vector<SetValue>& out,
                     DiagnosticSink& diag) {
   bool ok = true;
+  std::map<std::string, std::string> given;  // name -> the first --set of it
   for (const std::string& s : sets) {
     size_t eq = s.find('=');
     std::string name = eq == std::string::npos ? "" : Upper(Trim(s.substr(0, eq)));
@@ -44,6 +45,12 @@ bool ParseSetValues(const std::vector<std::string>& sets, std::vector<SetValue>&
       ok = false;
     } else if (!number) {
       diag.Error({}, fmt::format("--set {}: {}", s, why));
+      ok = false;
+    } else if (auto [it, first] = given.emplace(name, s); !first) {
+      // Which one was meant? The later one silently winning would hide a slip.
+      diag.Error({}, fmt::format("--set gives {} twice ({} and {}): give it once, or sweep it "
+                                 "with --sweep {}=v1,v2 for one run per value",
+                                 name, it->second, s, name));
       ok = false;
     } else {
       if (!why.empty()) diag.Warning({}, fmt::format("--set {}: {}", s, why));

@@ -307,6 +307,7 @@ class RunBuilder {
   void TableCard(const ast::FunctionStatement& f, SourceLoc card) {
     std::vector<double> v;
     const std::string& name = f.name.name;
+    GivenOnce("FUNCTION " + name, card);
     bad_tables_.insert(name);  // until the card is found good: no follow-on errors at the uses
     for (const ast::DataValue& d : f.values) {
       if (v.size() + d.repeat.value_or(1) > kMaxListValues) {
@@ -509,10 +510,15 @@ class RunBuilder {
   void GivenOnce(const std::string& key, SourceLoc loc) {
     auto [it, first] = given_in_block_.emplace(key, loc);
     if (first) return;
+    const bool table = key.rfind("FUNCTION ", 0) == 0;
     const std::string name = key.rfind("TIMER ", 0) == 0 ? key.substr(6) : key;
     Diagnostic& w = ctx_.diag.Warning(
-        loc, fmt::format("'{}' is given twice before the same END: this value replaces the first",
-                         name));
+        loc, table ? fmt::format("{} is given twice before the same END: this table replaces "
+                                 "the first",
+                                 name)
+                   : fmt::format("'{}' is given twice before the same END: this value replaces "
+                                 "the first",
+                                 name));
     DiagnosticSink::AddNote(w, it->second, "first given here");
     it->second = loc;
   }
@@ -609,9 +615,20 @@ class RunBuilder {
 
   void Names(const ast::ListStatement& l, SourceLoc card, const char* what,
              std::vector<SymbolId>& list) {
+    std::map<std::string, SourceLoc> on_card;  // a name twice on one card: a slip, said once
     for (const ast::ListItem& item : l.items) {
       SourceLoc loc = item.loc.valid() ? item.loc : card;
       const std::string& name = item.name.name;
+      if (item.args.empty()) {
+        auto [it, first] = on_card.emplace(name, loc);
+        if (!first) {
+          Diagnostic& w = ctx_.diag.Warning(
+              loc, fmt::format("'{}' is named twice on this {} card: it is listed once", name,
+                               what));
+          DiagnosticSink::AddNote(w, it->second, "first named here");
+          continue;
+        }
+      }
       if (!item.args.empty() || ctx_.FindArray(name) != nullptr) {
         for (SymbolId e : ctx_.ListElements(name, item.args, loc)) AddOnce(list, e);
         continue;

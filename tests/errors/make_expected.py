@@ -1433,6 +1433,18 @@ E.update({
   ],
 })
 EXIT.update({'nosort_reads_later': 0})
+E.update({
+  'function_twice': [
+    (3, 1, 'warning', 'FUNCTION TAB is given twice before the same END: this table replaces the '
+                      'first',
+     [(2, 1, 'first given here')]),
+  ],
+  'print_duplicate': [
+    (4, 10, 'warning', "'Y' is named twice on this PRINT card: it is listed once",
+     [(4, 7, 'first named here')]),
+  ],
+})
+EXIT.update({'function_twice': 0, 'print_duplicate': 0})
 # -- end of diagnostics --
 
 

@@ -274,6 +274,9 @@ C.update({
                                         ["csmp: error: --relerr 0 with the deck's ABSERR 0 of 'Y' "
                                          "leaves 'Y' no error bound (ABSERR + RELERR*|Y| is zero): "
                                          'give one of them a positive value']),
+  'set_twice': (f'run {D} --set K=1 --set k=2', 64,
+                ['csmp: error: --set gives K twice (K=1 and k=2): give it once, or sweep it with '
+                 '--sweep K=v1,v2 for one run per value']),
 })
 
 for name, (args, code, lines) in C.items():
