@@ -132,12 +132,16 @@ bool OutputCards::Card(const ast::Statement& st) {
   const auto& body = st.body.get();
   if (const auto* t = boost::get<ast::TextStatement>(&body)) {
     if (t->keyword != Keyword::kLabel) return false;
+    const int errors = ctx_.diag.error_count();
     Label(*t, st.loc);
+    if (!label_card_.valid() && ctx_.diag.error_count() == errors) label_card_ = st.loc;
     return true;
   }
   if (const auto* o = boost::get<ast::OptionStatement>(&body)) {
     if (o->keyword != Keyword::kPage) return false;
+    const int errors = ctx_.diag.error_count();
     Page(*o, st.loc);
+    if (!page_card_.valid() && ctx_.diag.error_count() == errors) page_card_ = st.loc;
     return true;
   }
   const auto* l = boost::get<ast::ListStatement>(&body);
@@ -372,6 +376,16 @@ void OutputCards::PageSize(const ast::OptionItem& item, SourceLoc loc, int& size
 /// variable against it, with CONTOUR three variables; a list that does not
 /// fit is drawn in the usual way, with a warning.
 void OutputCards::EndBlock() {
+  // PAGE and LABEL shape and head plots: a run that draws none does not use them.
+  // (An OUTPUT or PRTPLT card of this block that was refused has had its error.)
+  const bool plots = !spec_.prtplt.empty() || !spec_.output.empty() ||
+                     !spec_.page_xy_names.empty() || replaced_[kOutput] || replaced_[kPrtplt];
+  if (!plots && page_card_.valid())
+    ctx_.diag.Warning(page_card_, "PAGE sets how the plots are drawn, but this run draws none (no "
+                                  "OUTPUT or PRTPLT card is in force): it changes nothing");
+  if (!plots && label_card_.valid())
+    ctx_.diag.Warning(label_card_, "LABEL heads the plot pages, but this run draws no plot (no "
+                                   "OUTPUT or PRTPLT card is in force): its text is not printed");
   if (!(replaced_[kPage] || replaced_[kOutput])) return;
   std::vector<std::pair<const std::vector<SymbolId>*, SourceLoc>> lists;
   for (std::size_t i = 0; i < spec_.output.size(); ++i)

@@ -15,7 +15,10 @@ class OutputCards {
   OutputCards(Context& ctx, OutputSpec& spec) : ctx_(ctx), spec_(spec) {}
 
   /// Starts an END block: the next card of each kind replaces the list in force.
-  void NewBlock() { replaced_.fill(false); }
+  void NewBlock() {
+    replaced_.fill(false);
+    page_card_ = label_card_ = {};
+  }
   /// After the block's last card: checks that need the whole block (XYPLOT, CONTOUR).
   void EndBlock();
   /// Reads the card if it is an output card; returns false if it is not one.
@@ -39,6 +42,7 @@ class OutputCards {
   OutputSpec& spec_;
   std::array<bool, kKinds> replaced_{};
   int prtplt_cards_ = 0;  ///< PRTPLT cards in force (S/360 uses the first 10)
+  SourceLoc page_card_, label_card_;  ///< this block's first PAGE and LABEL cards, if any
 };
 
 }  // namespace csmp::sema::detail

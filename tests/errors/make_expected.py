@@ -1445,6 +1445,19 @@ E.update({
   ],
 })
 EXIT.update({'function_twice': 0, 'print_duplicate': 0})
+E.update({
+  'page_without_output': [
+    (4, 1, 'warning', 'PAGE sets how the plots are drawn, but this run draws none (no OUTPUT or '
+                      'PRTPLT card is in force): it changes nothing',
+     []),
+  ],
+  'label_without_plot': [
+    (4, 1, 'warning', 'LABEL heads the plot pages, but this run draws no plot (no OUTPUT or '
+                      'PRTPLT card is in force): its text is not printed',
+     []),
+  ],
+})
+EXIT.update({'page_without_output': 0, 'label_without_plot': 0})
 # -- end of diagnostics --
 
 

@@ -203,7 +203,7 @@ TEST_F(OutputTest, XyplotWithOneVariableIsPlottedAgainstTime) {
 
 TEST_F(OutputTest, AtMostFiveLabelsOf120Characters) {
   Analyze(std::string(kModel) + "LABEL ONE\nLABEL TWO\nLABEL THREE\nLABEL FOUR\nLABEL FIVE\n" +
-          "LABEL SIX\nLABEL SEVEN\nEND\n");
+          "LABEL SIX\nLABEL SEVEN\nOUTPUT X\nEND\n");
   EXPECT_FALSE(model_);
   EXPECT_EQ(Messages(),
             (Lines{"deck.csmp:13:1: error: more than 5 LABEL cards: a run has at most 5 heading "
@@ -212,11 +212,11 @@ TEST_F(OutputTest, AtMostFiveLabelsOf120Characters) {
                    "lines"}));
   // A card has 80 columns: a longer LABEL is continued with "..." (the cards join with a blank).
   Analyze(std::string(kModel) + "LABEL " + std::string(60, 'A') + "...\n" + std::string(60, 'B') +
-          "\nEND\n");
+          "\nOUTPUT X\nEND\n");
   EXPECT_EQ(Messages(),
             (Lines{"deck.csmp:8:1: error: LABEL text has 121 characters; at most 120"}));
   Analyze(std::string(kModel) + "LABEL " + std::string(60, 'A') + "...\n" + std::string(59, 'B') +
-          "\nEND\n");
+          "\nOUTPUT X\nEND\n");
   ASSERT_TRUE(model_) << Diagnostics();
   EXPECT_EQ(model_->runs[0].output.labels,
             Lines{std::string(60, 'A') + " " + std::string(59, 'B')});
