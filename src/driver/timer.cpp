@@ -232,11 +232,29 @@ std::pair<std::string, SourceLoc> ContinueBehind(const sema::Model& model,
   return {why, at};
 }
 
+// A variable-step method starts with a step of DELT, but never below DELMIN: SUNDIALS
+// raises such a first step to DELMIN. Said (once) since the deck asked for something else.
+bool WarnFirstStepBelowFloor(const sema::RunSpec& run, sema::Method method, DiagnosticSink& diag) {
+  const sema::Timer& t = run.timer;
+  if (IsFixedStep(method) || !t.fintim || !(*t.fintim > 0)) return false;
+  if (method == sema::Method::kStiff && !t.delmin) return false;  // no floor by default
+  std::vector<std::string> ignored;
+  const ResolvedTimer r = ResolveTimer(t, ignored);
+  if (!r.delt_given || !(r.delt < r.delmin) || r.delmin > r.delmax) return false;
+  std::string why = fmt::format("TIMER DELT {}, the first step of METHOD {}, is below DELMIN "
+                                "{}{}: the first step is DELMIN",
+                                r.delt, sema::MethodName(method), r.delmin,
+                                t.delmin ? "" : " (its default, FINTIM*1E-7)");
+  const SourceLoc at = WhereGiven(t, run, {"DELT"}, why);
+  diag.Warning(at, why);
+  return true;
+}
+
 }  // namespace
 
 bool CheckTimers(const sema::Model& model, const CheckOptions& options, DiagnosticSink& diag) {
   std::vector<std::string> reported;
-  bool warned_bounds = false;
+  bool warned_bounds = false, warned_delt = false;
   auto report = [&](const std::pair<std::string, SourceLoc>& problem) {
     const auto& [why, where] = problem;
     if (why.empty() || std::find(reported.begin(), reported.end(), why) != reported.end()) return;
@@ -255,6 +273,7 @@ bool CheckTimers(const sema::Model& model, const CheckOptions& options, Diagnost
                                sema::MethodName(method)));
     }
     report(ContinueBehind(model, run));
+    if (!warned_delt) warned_delt = WarnFirstStepBelowFloor(run, method, diag);
   }
   return reported.empty();
 }

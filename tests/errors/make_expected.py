@@ -1458,6 +1458,14 @@ E.update({
   ],
 })
 EXIT.update({'page_without_output': 0, 'label_without_plot': 0})
+E.update({
+  'timer_delt_below_delmin': [
+    (3, 19, 'warning', 'TIMER DELT 1e-09, the first step of METHOD RKS, is below DELMIN 1e-06: '
+                       'the first step is DELMIN',
+     []),
+  ],
+})
+EXIT.update({'timer_delt_below_delmin': 0})
 # -- end of diagnostics --
 
 
