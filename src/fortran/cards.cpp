@@ -3,6 +3,7 @@
 #include "fortran/cards.hpp"
 
 #include <cctype>
+#include <string_view>
 
 namespace csmp::fortran {
 
@@ -47,6 +48,15 @@ bool ReadLabel(const deck::FortranCard& card, Statement& st, DiagnosticSink& dia
   return true;
 }
 
+// "CONTINUE" from column 1, nothing after it: a CSMP card placed after STOP by mistake.
+bool IsContinueCard(const std::string& t) {
+  constexpr std::string_view kWord = "CONTINUE";
+  if (t.size() < kWord.size()) return false;
+  for (size_t i = 0; i < kWord.size(); ++i)
+    if (std::toupper(static_cast<unsigned char>(t[i])) != kWord[i]) return false;
+  return IsBlank(t.substr(kWord.size()));
+}
+
 void AppendText(const deck::FortranCard& card, Statement& st) {
   for (size_t i = 6; i < card.text.size() && i < 72; ++i) {
     st.raw.push_back(card.text[i]);
@@ -74,6 +84,13 @@ std::vector<Statement> JoinCards(std::span<const deck::FortranCard> cards, Diagn
   bool open = false;  // the last statement may still be continued
   for (const auto& card : cards) {
     const std::string& t = card.text;
+    if (IsContinueCard(t)) {
+      diag.Warning(Column(card, 0),
+                   "after STOP, a card with C in column 1 is a FORTRAN comment: this CONTINUE "
+                   "is ignored (CSMP's CONTINUE card goes before STOP; FORTRAN's CONTINUE "
+                   "statement starts in column 7)");
+      continue;
+    }
     if (t.empty() || t[0] == 'C' || t[0] == 'c' || t[0] == '*' || IsBlank(t)) continue;
     bool label_ok = true;
     for (size_t i = 0; i < 5 && i < t.size(); ++i)

@@ -1466,6 +1466,15 @@ E.update({
   ],
 })
 EXIT.update({'timer_delt_below_delmin': 0})
+E.update({
+  'continue_after_stop': [
+    (6, 1, 'warning', "after STOP, a card with C in column 1 is a FORTRAN comment: this CONTINUE "
+                      "is ignored (CSMP's CONTINUE card goes before STOP; FORTRAN's CONTINUE "
+                      'statement starts in column 7)',
+     []),
+  ],
+})
+EXIT.update({'continue_after_stop': 0})
 # -- end of diagnostics --
 
 
