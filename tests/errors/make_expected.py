@@ -1475,6 +1475,13 @@ E.update({
   ],
 })
 EXIT.update({'continue_after_stop': 0})
+E.update({
+  # Accepted as they stand (docs/semantics.md, "lenient structure"): no diagnostic at all.
+  'structure_no_end': [], 'structure_no_stop': [], 'structure_nosort_in_terminal': [],
+  'structure_sort_without_nosort': [],
+})
+EXIT.update({'structure_no_end': 0, 'structure_no_stop': 0, 'structure_nosort_in_terminal': 0,
+             'structure_sort_without_nosort': 0})
 # -- end of diagnostics --
 
 
