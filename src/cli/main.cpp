@@ -72,11 +72,12 @@ struct RunArgs {
 // errors: like a compiler, csmp shows the first ones and counts the rest.
 constexpr int kMaxShownErrors = 50;
 
-void PrintDiagnostics(const DiagnosticSink& diag, const SourceSet& sources) {
+/// The diagnostics from index `from` on (those before were printed already).
+void PrintDiagnostics(const DiagnosticSink& diag, const SourceSet& sources, size_t from = 0) {
   // In deck order, whichever stage found them (the card reader, the parser and
   // sema each report in turn); those without a place (the command line) first.
   std::vector<const Diagnostic*> sorted;
-  for (const Diagnostic& d : diag.diagnostics()) sorted.push_back(&d);
+  for (size_t i = from; i < diag.diagnostics().size(); ++i) sorted.push_back(&diag.diagnostics()[i]);
   std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
     auto key = [](const Diagnostic* d) {
       return d->loc.valid() ? std::make_tuple(1u, d->loc.file, d->loc.line, d->loc.column)
@@ -265,6 +266,14 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
     diag.Error({}, "--gnuplot goes with --plot DIR");
     ok = false;
   }
+  // Said before the runs, which may be long; the data and script are still written, and
+  // the run ends with gnuplot's error (69) once they are.
+  if (!args.plot.dir.empty() && !plot::GnuplotFound(args.plot.gnuplot))
+    diag.Warning({}, fmt::format("gnuplot not found ('{}'{}): the runs go ahead and the plots' "
+                                 "data and script are written to '{}', but not drawn",
+                                 args.plot.gnuplot,
+                                 args.plot.gnuplot.find('/') == std::string::npos ? " on PATH" : "",
+                                 args.plot.dir));
   ok = ReadBound("--relerr", args.relerr, options.relerr, diag) && ok;
   ok = ReadBound("--abserr", args.abserr, options.abserr, diag) && ok;
   if (options.relerr && options.abserr && *options.relerr == 0 && *options.abserr == 0) {
@@ -529,9 +538,12 @@ int Run(const CommonArgs& common, const RunArgs& args) {
     progress = std::make_unique<ProgressObserver>(tee, stderr);
   out::Observer& shown = progress ? static_cast<out::Observer&>(*progress) : tee;
   InterruptObserver observer(shown);
+  // What was found before the runs (warnings: they passed) is said before they start.
+  PrintDiagnostics(diag, sources);
+  const size_t said = diag.diagnostics().size();
   driver::JobResult result = driver::RunAll(*model, program, sources, options, observer, diag);
   os.flush();
-  PrintDiagnostics(diag, sources);
+  PrintDiagnostics(diag, sources, said);
   if (args.stats) {
     for (size_t i = 0; i < result.stats.size(); ++i) {
       const solve::Stats& s = result.stats[i];

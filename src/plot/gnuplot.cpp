@@ -94,6 +94,8 @@ std::string Tail(const fs::path& log) {
 
 }  // namespace
 
+bool GnuplotFound(const std::string& gnuplot) { return FindProgram(gnuplot).has_value(); }
+
 std::optional<WriteResult> WritePlots(const PlotData& data, const std::vector<Figure>& figures,
                                       const std::string& dir, const std::string& gnuplot,
                                       DiagnosticSink& diag) {

@@ -112,6 +112,10 @@ DataFile MakeDataFile(const PlotData& data);
 std::string MakeScript(const PlotData& data, const DataFile& file, const std::string& data_name,
                        const std::vector<Figure>& figures);
 
+/// Whether `gnuplot` (a program name looked up on PATH, or a path) can be run, so that
+/// a run can say before it starts that its plots will not be drawn.
+bool GnuplotFound(const std::string& gnuplot);
+
 struct WriteResult {
   std::vector<std::string> images;  ///< the SVG and PNG paths gnuplot made
 };

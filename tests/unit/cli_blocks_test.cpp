@@ -106,6 +106,26 @@ std::vector<size_t> RowsOfRun(const Csv& csv, int run) {
   return rows;
 }
 
+// The warnings found before the runs are printed before the runs start (in deck order),
+// the run's own after them: here the table's range warning (line 3, found at TIME 0.55)
+// follows the PRINT card's warning (line 5), although it stands earlier in the deck.
+TEST(Blocks, WarningsBeforeTheRunsComeFirst) {
+  const std::string deck = WriteTempDeck("warnings_first.csmp",
+                                         "FUNCTION TAB=0.0,1.0, 0.5,2.0\n"
+                                         "   Y = INTGRL(0.0, X)\n"
+                                         "   X = AFGEN(TAB, TIME)\n"
+                                         "TIMER FINTIM=1.0, PRDEL=0.5\n"
+                                         "PRINT Y, Y\n"
+                                         "END\nSTOP\n");
+  Outcome o = RunCsmp("run '" + deck + "'");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const size_t print = o.err.find(":5:10: warning: 'Y' is named twice on this PRINT card");
+  const size_t table = o.err.find(":3:8: warning: run 1: input ");
+  ASSERT_NE(print, std::string::npos) << o.err;
+  ASSERT_NE(table, std::string::npos) << o.err;
+  EXPECT_LT(print, table) << o.err;
+}
+
 TEST(Blocks, FinishStopsAFallingBodyAtTheGround) {
   Outcome o = RunCsmp("run tests/golden/finish_fall.csmp");
   ASSERT_EQ(o.exit_code, 0) << o.err;
