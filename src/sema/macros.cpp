@@ -11,9 +11,11 @@
 // call. The statement pass then sees only ordinary model statements.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <boost/variant/get.hpp>
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "sema/builtin_table.hpp"
@@ -33,6 +35,9 @@ struct MacroDef {
   std::vector<const ast::Statement*> body;
   std::set<std::string> internals;  ///< names the body computes, outputs excepted
   int calls = 0;                    ///< expansions so far (numbers the internal names)
+  /// Statements one expansion emits, nested macros included (ExpansionSize), once known.
+  std::optional<size_t> size;
+  bool sizing = false;  ///< ExpansionSize is inside it (a recursive macro: counted as 0)
   bool bad = false;                 ///< the definition has errors: its calls expand to nothing
 };
 
@@ -446,7 +451,10 @@ class Expander {
     }
     if (m.bad) return false;  // its errors are already reported at the definition
     if (frame == nullptr && called_.empty()) called_ = name;
-    if (!Budget(m)) return false;
+    // The whole expansion is counted before any of it is made: a deck past the limit is
+    // refused at once, not after making 100000 statements.
+    if (frame == nullptr && !Budget(m, ExpansionSize(m), false)) return false;
+    if (!Budget(m, m.body.size(), true)) return false;
     const int k = ++m.calls;
     std::map<std::string, const ast::Expression*> inputs;
     for (size_t i = 0; i < h.inputs.size(); ++i) inputs[h.inputs[i].name] = &call.args[i];
@@ -474,10 +482,12 @@ class Expander {
   /// macro copies its body, so macros that use others twice double at each level: 20
   /// levels are a million statements. Past the limit, one error at the deck's statement
   /// whose expansion crossed it; false from then on.
-  bool Budget(const MacroDef& m) {
+  bool Budget(const MacroDef& m, size_t statements, bool spend) {
     if (over_budget_) return false;
-    expanded_ += m.body.size();
-    if (expanded_ <= kMaxExpanded) return true;
+    if (expanded_ + statements <= kMaxExpanded) {
+      if (spend) expanded_ += statements;
+      return true;
+    }
     over_budget_ = true;
     ctx_.diag.Error(call_site_,
                     fmt::format("the macro expansions reach more than {} statements here, "
@@ -488,6 +498,42 @@ class Expander {
   }
 
   static constexpr size_t kMaxExpanded = 100000;
+
+  /// The statements one expansion of m emits (as Budget counts them): its body, and the
+  /// expansion of every macro its statements call. Saturates past the limit.
+  size_t ExpansionSize(MacroDef& m) {
+    if (m.size) return *m.size;
+    if (m.sizing) return 0;  // recursion: Expand reports it
+    m.sizing = true;
+    size_t n = m.body.size();
+    for (const ast::Statement* st : m.body) {
+      if (const auto* a = boost::get<ast::Assignment>(&st->body.get()))
+        n = std::min(n + CallsSize(a->value), kMaxExpanded + 1);
+    }
+    m.sizing = false;
+    m.size = n;
+    return n;
+  }
+
+  size_t CallsSize(const ast::Expression& e) {
+    size_t n = OperandSize(e.first);
+    for (const ast::Operation& o : e.rest) n = std::min(n + OperandSize(o.operand), kMaxExpanded + 1);
+    return n;
+  }
+
+  size_t OperandSize(const ast::Operand& o) {
+    const auto& v = o.get();
+    if (const auto* u = boost::get<Fwd<ast::Unary>>(&v)) return OperandSize(u->get().operand);
+    if (const auto* e = boost::get<Fwd<ast::Expression>>(&v)) return CallsSize(e->get());
+    const auto* c = boost::get<Fwd<ast::Call>>(&v);
+    if (c == nullptr) return 0;
+    const ast::Call& call = c->get();
+    size_t n = 0;
+    for (const ast::Expression& arg : call.args) n = std::min(n + CallsSize(arg), kMaxExpanded + 1);
+    if (MacroDef* m = Find(call.function.name); m != nullptr && !m->bad)
+      n = std::min(n + ExpansionSize(*m), kMaxExpanded + 1);
+    return n;
+  }
 
   Context& ctx_;
   ast::Deck& out_;
