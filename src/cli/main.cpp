@@ -77,7 +77,8 @@ void PrintDiagnostics(const DiagnosticSink& diag, const SourceSet& sources, size
   // In deck order, whichever stage found them (the card reader, the parser and
   // sema each report in turn); those without a place (the command line) first.
   std::vector<const Diagnostic*> sorted;
-  for (size_t i = from; i < diag.diagnostics().size(); ++i) sorted.push_back(&diag.diagnostics()[i]);
+  for (size_t i = from; i < diag.diagnostics().size(); ++i)
+    sorted.push_back(&diag.diagnostics()[i]);
   std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
     auto key = [](const Diagnostic* d) {
       return d->loc.valid() ? std::make_tuple(1u, d->loc.file, d->loc.line, d->loc.column)

@@ -445,10 +445,12 @@ bool RunExecutor::SegmentOk(const sema::RunSpec& run, const char* segment, const
   // subprogram's own error is the cause.
   if (opt_.fortran && opt_.fortran->error()) {
     const fortran::RunStatus& e = *opt_.fortran->error();
-    Diagnostic& d = diag_.Error(run.end_loc, fmt::format("run {}: {} failed: {}", run.index, segment,
-                                                         fortran::ToDiagnostic(e).message));
+    Diagnostic& d = diag_.Error(
+        run.end_loc,
+        fmt::format("run {}: {} failed: {}", run.index, segment, fortran::ToDiagnostic(e).message));
     DiagnosticSink::AddNote(d, e.loc, "the subprogram fails here");
-    if (runaway != nullptr) DiagnosticSink::AddNote(d, runaway->loc, "in the block that begins here");
+    if (runaway != nullptr)
+      DiagnosticSink::AddNote(d, runaway->loc, "in the block that begins here");
     return false;
   }
   if (runaway != nullptr) {

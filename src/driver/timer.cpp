@@ -241,10 +241,10 @@ bool WarnFirstStepBelowFloor(const sema::RunSpec& run, sema::Method method, Diag
   std::vector<std::string> ignored;
   const ResolvedTimer r = ResolveTimer(t, ignored);
   if (!r.delt_given || !(r.delt < r.delmin) || r.delmin > r.delmax) return false;
-  std::string why = fmt::format("TIMER DELT {}, the first step of METHOD {}, is below DELMIN "
-                                "{}{}: the first step is DELMIN",
-                                r.delt, sema::MethodName(method), r.delmin,
-                                t.delmin ? "" : " (its default, FINTIM*1E-7)");
+  std::string why = fmt::format(
+      "TIMER DELT {}, the first step of METHOD {}, is below DELMIN "
+      "{}{}: the first step is DELMIN",
+      r.delt, sema::MethodName(method), r.delmin, t.delmin ? "" : " (its default, FINTIM*1E-7)");
   const SourceLoc at = WhereGiven(t, run, {"DELT"}, why);
   diag.Warning(at, why);
   return true;

@@ -103,7 +103,7 @@ struct Unit {
   Type type = Type::kReal;
   std::vector<std::string> dummies;
   std::vector<SourceLoc> dummy_locs;
-  std::vector<Stmt> body;  ///< END included
+  std::vector<Stmt> body;   ///< END included
   bool incomplete = false;  ///< a statement of the body had an error and is not in it
 };
 

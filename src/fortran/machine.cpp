@@ -4,9 +4,9 @@
 // increments of zero, recursion.
 #include "fortran/machine.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "base/s360_float.hpp"
 #include "fortran/intrinsics.hpp"

@@ -38,7 +38,7 @@ struct MacroDef {
   /// Statements one expansion emits, nested macros included (ExpansionSize), once known.
   std::optional<size_t> size;
   bool sizing = false;  ///< ExpansionSize is inside it (a recursive macro: counted as 0)
-  bool bad = false;                 ///< the definition has errors: its calls expand to nothing
+  bool bad = false;     ///< the definition has errors: its calls expand to nothing
 };
 
 /// The macros being expanded, innermost last (to find recursion).
@@ -517,7 +517,8 @@ class Expander {
 
   size_t CallsSize(const ast::Expression& e) {
     size_t n = OperandSize(e.first);
-    for (const ast::Operation& o : e.rest) n = std::min(n + OperandSize(o.operand), kMaxExpanded + 1);
+    for (const ast::Operation& o : e.rest)
+      n = std::min(n + OperandSize(o.operand), kMaxExpanded + 1);
     return n;
   }
 

@@ -381,11 +381,13 @@ void OutputCards::EndBlock() {
   const bool plots = !spec_.prtplt.empty() || !spec_.output.empty() ||
                      !spec_.page_xy_names.empty() || replaced_[kOutput] || replaced_[kPrtplt];
   if (!plots && page_card_.valid())
-    ctx_.diag.Warning(page_card_, "PAGE sets how the plots are drawn, but this run draws none (no "
-                                  "OUTPUT or PRTPLT card is in force): it changes nothing");
+    ctx_.diag.Warning(page_card_,
+                      "PAGE sets how the plots are drawn, but this run draws none (no "
+                      "OUTPUT or PRTPLT card is in force): it changes nothing");
   if (!plots && label_card_.valid())
-    ctx_.diag.Warning(label_card_, "LABEL heads the plot pages, but this run draws no plot (no "
-                                   "OUTPUT or PRTPLT card is in force): its text is not printed");
+    ctx_.diag.Warning(label_card_,
+                      "LABEL heads the plot pages, but this run draws no plot (no "
+                      "OUTPUT or PRTPLT card is in force): its text is not printed");
   if (!(replaced_[kPage] || replaced_[kOutput])) return;
   std::vector<std::pair<const std::vector<SymbolId>*, SourceLoc>> lists;
   for (std::size_t i = 0; i < spec_.output.size(); ++i)

@@ -41,7 +41,7 @@ class OutputCards {
   Context& ctx_;
   OutputSpec& spec_;
   std::array<bool, kKinds> replaced_{};
-  int prtplt_cards_ = 0;  ///< PRTPLT cards in force (S/360 uses the first 10)
+  int prtplt_cards_ = 0;              ///< PRTPLT cards in force (S/360 uses the first 10)
   SourceLoc page_card_, label_card_;  ///< this block's first PAGE and LABEL cards, if any
 };
 

@@ -372,8 +372,9 @@ void ProceduralBuilder::GoTo(const ast::FortranStatement& f, SourceLoc loc) {
     Note(kNoSymbol, loc, loc, uses);
     if (!index) return;
     if (!index->integer) {  // FORTRAN IV: the index is an INTEGER variable
-      ctx_.diag.Error(t.At(t.Skip(i)), "the index of a computed GO TO must be INTEGER (a FIXED "
-                                       "name or an integer expression)");
+      ctx_.diag.Error(t.At(t.Skip(i)),
+                      "the index of a computed GO TO must be INTEGER (a FIXED "
+                      "name or an integer expression)");
       return;
     }
     ps.kind = Kind::kComputedGoTo;

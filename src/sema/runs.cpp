@@ -623,8 +623,8 @@ class RunBuilder {
         auto [it, first] = on_card.emplace(name, loc);
         if (!first) {
           Diagnostic& w = ctx_.diag.Warning(
-              loc, fmt::format("'{}' is named twice on this {} card: it is listed once", name,
-                               what));
+              loc,
+              fmt::format("'{}' is named twice on this {} card: it is listed once", name, what));
           DiagnosticSink::AddNote(w, it->second, "first named here");
           continue;
         }

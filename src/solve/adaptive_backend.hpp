@@ -23,8 +23,8 @@ struct CallbackData {
   bool rhs_failed = false;         ///< an evaluation failed; the run stops
   double fail_time = 0;            ///< the time of that evaluation
   std::string fail_reason;
-  int fail_state = -1;    ///< the first state that was NaN or infinite there, if that was why
-  double fail_value = 0;  ///< and its value
+  int fail_state = -1;         ///< the first state that was NaN or infinite there, if that was why
+  double fail_value = 0;       ///< and its value
   std::string solver_message;  ///< the last error message SUNDIALS reported
   double step_end = 0;         ///< ERKStep: where the last accepted step ended
   /// The solver controls each step's error to this fraction of ABSERR + RELERR*|Y|

@@ -105,10 +105,10 @@ struct Stats {
 struct Result {
   enum class Status { kFinished, kRoot, kStopped, kFailed };
   Status status = Status::kFinished;
-  double t_end = 0;     ///< where the integration ended
-  int root_index = -1;  ///< for kRoot: which g_i crossed zero
-  std::string message;  ///< for kFailed: what went wrong, with the solver's flag name
-  int bad_state = -1;   ///< for kFailed: the state that an update made NaN or infinite, if any
+  double t_end = 0;      ///< where the integration ended
+  int root_index = -1;   ///< for kRoot: which g_i crossed zero
+  std::string message;   ///< for kFailed: what went wrong, with the solver's flag name
+  int bad_state = -1;    ///< for kFailed: the state that an update made NaN or infinite, if any
   double bad_value = 0;  ///< and its value
   Stats stats;
 };

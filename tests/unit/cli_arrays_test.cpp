@@ -106,8 +106,7 @@ TEST(Arrays, AVariableSubscriptOutOfBoundsStopsTheRun) {
                        "its bounds, 1 to 3"),
             std::string::npos)
       << o.err;
-  EXPECT_NE(o.err.find("subscript_runtime.csmp:8:4: note: in 'X'"), std::string::npos)
-      << o.err;
+  EXPECT_NE(o.err.find("subscript_runtime.csmp:8:4: note: in 'X'"), std::string::npos) << o.err;
   Csv csv = ParseCsv(o.out);
   ASSERT_GE(csv.rows.size(), 3u);
   EXPECT_EQ(csv.Value(0, "X"), 10.0);  // A(1)

@@ -158,10 +158,12 @@ TEST(CliPlot, MissingGnuplotIsAClearErrorAndKeepsTheScript) {
               "' --plot '" + plots.string() + "' --gnuplot /nonexistent/gnuplot");
   EXPECT_EQ(o.exit_code, 69);
   // Said before the runs start, then again, as the error, once the script is written.
-  const size_t early = o.err.find("csmp: warning: gnuplot not found ('/nonexistent/gnuplot'): the "
-                                  "runs go ahead and the plots' data and script are written to '" +
-                                  plots.string() + "', but not drawn\n");
-  const size_t late = o.err.find("csmp: error: gnuplot not found ('/nonexistent/gnuplot'): install it");
+  const size_t early = o.err.find(
+      "csmp: warning: gnuplot not found ('/nonexistent/gnuplot'): the "
+      "runs go ahead and the plots' data and script are written to '" +
+      plots.string() + "', but not drawn\n");
+  const size_t late =
+      o.err.find("csmp: error: gnuplot not found ('/nonexistent/gnuplot'): install it");
   EXPECT_NE(early, std::string::npos) << o.err;
   EXPECT_NE(late, std::string::npos) << o.err;
   EXPECT_LT(early, late) << o.err;
