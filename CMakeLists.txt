@@ -15,6 +15,7 @@ endif()
 option(CSMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CSMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CSMP_FUZZ "Build the libFuzzer target (clang only)" OFF)
+option(CSMP_PYTHON "Build the Python module (when pybind11 and NumPy are found)" ON)
 
 include(cmake/Warnings.cmake)
 if(CSMP_SANITIZE)
@@ -50,6 +51,30 @@ endif()
 message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ${CSMP_SUNDIALS_BUILD}")
 find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# Python module (docs/python.md): Debian's interpreter, pybind11 and NumPy. Not in a
+# sanitized tree: the interpreter is not built with the sanitizers' runtime.
+set(CSMP_PYTHON_BUILD OFF)
+if(CSMP_PYTHON AND NOT CSMP_SANITIZE AND NOT CSMP_FUZZ)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)  # a pyenv first on PATH lacks Debian's packages
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CSMP_PYTHON_BUILD ON)
+    message(STATUS "Python module: ${Python3_EXECUTABLE} ${Python3_VERSION}, pybind11 ${pybind11_VERSION}")
+  else()
+    message(STATUS "Python module: not built (pybind11-dev and python3-dev not found; scripts/setup.sh)")
+  endif()
+endif()
+# The module is a shared object, so the libraries it links must be position-independent;
+# -fno-semantic-interposition keeps the inlining and direct calls of the non-PIC build
+# (nothing interposes these symbols: the module hides them, the program links them whole).
+set(CSMP_PYTHON_BUILD_DONE ${CSMP_PYTHON_BUILD} CACHE INTERNAL "the Python module is built")
+if(CSMP_PYTHON_BUILD)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 # --- one static library per pipeline stage; each globs its own folder so that the
 # stages can be built and tested on their own.
@@ -83,11 +108,29 @@ csmp_stage(csmp_sweep src/sweep csmp_driver Boost::headers)
 csmp_stage(csmp_compare src/compare csmp_base)
 csmp_stage(csmp_plot src/plot csmp_output)
 
-add_executable(csmp src/cli/main.cpp)
+# The command line's code but main() is a library too: the Python module prepares and
+# runs a deck with the same functions (cli/run_setup.hpp).
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-target_sources(csmp PRIVATE ${cli_srcs})
-target_link_libraries(csmp PRIVATE csmp_driver csmp_sweep csmp_compare csmp_plot CLI11::CLI11)
+list(REMOVE_ITEM cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
+add_library(csmp_cli STATIC ${cli_srcs})
+target_link_libraries(csmp_cli PUBLIC csmp_driver csmp_sweep csmp_compare csmp_plot CLI11::CLI11)
+csmp_warnings(csmp_cli)
+add_executable(csmp src/cli/main.cpp)
+target_link_libraries(csmp PRIVATE csmp_cli)
 csmp_warnings(csmp)
+
+# --- the Python module `csmp` in build/python (import with PYTHONPATH=build/python)
+if(CSMP_PYTHON_BUILD)
+  file(GLOB python_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/python/*.cpp)
+  pybind11_add_module(csmp_python MODULE ${python_srcs})
+  set_target_properties(csmp_python PROPERTIES OUTPUT_NAME csmp
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+  target_link_libraries(csmp_python PRIVATE csmp_cli)
+  target_compile_definitions(csmp_python PRIVATE CSMP_VERSION="${PROJECT_VERSION}")
+  # The static libraries' symbols stay inside the module (no clash with another extension).
+  target_link_options(csmp_python PRIVATE -Wl,--exclude-libs,ALL)
+  csmp_warnings(csmp_python)
+endif()
 
 # --- tests: one GoogleTest binary per stage (tests/unit/<stage>_*_test.cpp)
 if(CSMP_BUILD_TESTS)
@@ -133,6 +176,14 @@ if(CSMP_BUILD_TESTS)
                    $<TARGET_FILE:csmp> ${CMAKE_CURRENT_SOURCE_DIR}/../shared/bench/decks/m4_sweep_list.csm
                    ${CMAKE_CURRENT_BINARY_DIR}/sweep-parallel)
   set_tests_properties(sweep_gnu_parallel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The Python module's pytest suite (tests/python), on the module just built.
+  if(CSMP_PYTHON_BUILD)
+    add_test(NAME python_module
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python_module PROPERTIES TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/python;CSMP_BINARY=$<TARGET_FILE:csmp>;CSMP_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}")
+  endif()
 endif()
 
 # --- fuzz: libFuzzer targets (configure with clang++): the card reader and the parser,

@@ -14,6 +14,8 @@ set -euo pipefail
 # Sweeps over several processes and machines (docs/sweeps.md): GNU parallel for the
 # sharded end-to-end test, and a single-node Slurm (slurm-wlm, with munge for its
 # authentication) for scripts/slurm-test.sh.
+# Python module (docs/python.md): pybind11, NumPy and the interpreter's headers; its tests
+# use pytest, pandas (Result.to_pandas) and matplotlib (the docs' worked example).
 PACKAGES=(
   cmake
   ninja-build
@@ -33,6 +35,13 @@ PACKAGES=(
   parallel
   slurm-wlm
   munge
+  python3-dev
+  pybind11-dev
+  python3-pybind11
+  python3-numpy
+  python3-pytest
+  python3-pandas
+  python3-matplotlib
 )
 
 log() { printf 'setup.sh: %s\n' "$*" >&2; }

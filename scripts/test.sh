@@ -6,7 +6,8 @@
 #      CSMP_FUZZ_SECONDS (30) on a copy of tests/fuzz/corpus (fuzz_analyze: plus the decks);
 #   4. a clang-format report (never fails).
 # After step 1, `build/csmp test tests/golden` checks every golden deck that has an expected
-# file beside it (docs/regression.md), with a JUnit report in build/golden-junit.xml, and
+# file beside it (docs/regression.md), with a JUnit report in build/golden-junit.xml, the
+# Python module's pytest suite runs (tests/python, docs/python.md), and
 # scripts/slurm-test.sh runs a sweep as a Slurm job array on a single-node cluster it
 # starts (docs/sweeps.md; it says why when it skips).
 # Every step runs even when an earlier one failed, so that one CI run reports everything;
@@ -14,7 +15,7 @@
 #
 # Environment: CSMP_JOBS (default 2) parallel jobs; CSMP_TEST_TARGETS limits steps 1-2 to
 # the named targets (e.g. "test_base test_deck") and runs only their tests;
-# CSMP_SKIP="asan fuzz format slurm" skips steps; CSMP_FUZZ_SECONDS sets the fuzzing time;
+# CSMP_SKIP="asan fuzz format slurm python" skips steps; CSMP_FUZZ_SECONDS sets the fuzzing time;
 # CSMP_BUILD_DIR (default build) names the trees: build, build-asan, build-fuzz.
 set -uo pipefail
 cd "$(dirname "$0")/.." || exit 1
@@ -53,11 +54,12 @@ build_tree() {  # build_tree DIR COMPILER CMAKE-OPTIONS...
 }
 
 # Runs ctest in a tree and keeps its summary lines ("100% tests passed, ...", failed tests).
-run_ctest() {
-  local dir=$1 name=$2 out rc
+run_ctest() {  # run_ctest DIR NAME [EXCLUDE-REGEX]
+  local dir=$1 name=$2 exclude=${3:-} out rc
   local args=(--test-dir "$dir" --output-on-failure -j "$jobs" --timeout 600)
   # Test binaries left unbuilt on purpose (CSMP_TEST_TARGETS) are not failures.
-  [[ -n "$targets" ]] && args+=(-E '_NOT_BUILT$')
+  [[ -n "$targets" ]] && exclude="${exclude:+$exclude|}_NOT_BUILT\$"
+  [[ -n "$exclude" ]] && args+=(-E "$exclude")
   out=$(mktemp)
   ctest "${args[@]}" 2>&1 | tee "$out"
   rc=${PIPESTATUS[0]}
@@ -89,7 +91,8 @@ gcc_suite() {
   build_tree "$bdir" g++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_COMPILE_WARNING_AS_ERROR=ON -DCSMP_BUILD_TESTS=ON -DCSMP_SANITIZE=OFF \
     -DCSMP_FUZZ=OFF || return 1
-  run_ctest "$bdir" "g++"
+  # The Python module's tests are step 1d's, with pytest's own report.
+  run_ctest "$bdir" "g++" -E '^python_module$'
 }
 
 # --- 1b. the golden decks through `csmp test`: the regression tool exercised on every change.
@@ -194,6 +197,27 @@ format_report() {
 
 step "g++ -Werror build and ctest" gcc_suite
 step "csmp test tests/golden" golden_suite
+# --- 1d. the Python module's pytest suite (tests/python) on build/python, with Debian's
+# interpreter (the one pybind11 and NumPy are installed for). ctest knows it as
+# python_module (for the dev loop); step 1 leaves it to this step.
+python_suite() {
+  if [[ ! -f "$bdir/CMakeCache.txt" ]] || ! grep -q '^CSMP_PYTHON_BUILD_DONE:INTERNAL=ON' "$bdir/CMakeCache.txt"; then
+    log "the Python module was not configured (pybind11-dev or python3-dev missing: scripts/setup.sh)"
+    summary+=("python: skipped (pybind11 not found; scripts/setup.sh installs it)")
+    return 0
+  fi
+  if ! compgen -G "$bdir/python/csmp*.so" >/dev/null; then
+    summary+=("python: no $bdir/python/csmp*.so (build failed)")
+    return 1
+  fi
+  PYTHONPATH="$root/$bdir/python" CSMP_BINARY="$root/$bdir/csmp" CSMP_SOURCE_DIR="$root" \
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+}
+if skipped python; then
+  summary+=("python: skipped (CSMP_SKIP)")
+else
+  step "Python module pytest" python_suite
+fi
 # --- 1c. a sweep as a Slurm job array on a single-node cluster started for the test;
 # it says why when it skips (no Slurm, or the cluster did not come up in 2 minutes).
 slurm_suite() {

@@ -293,6 +293,14 @@ out::RunInfo RunExecutor::Header(const sema::RunSpec& run, int run_count,
   return info;
 }
 
+// The variable a failure text names: the first quoted name ("state 'Y' is NaN",
+// "rate of 'Y' is +Inf"), or empty.
+std::string QuotedName(const std::string& what) {
+  const size_t a = what.find('\'');
+  const size_t b = a == std::string::npos ? a : what.find('\'', a + 1);
+  return b == std::string::npos ? "" : what.substr(a + 1, b - a - 1);
+}
+
 // A value in a message: NaN and infinities by name (fmt would say "-nan").
 std::string ShowValue(double v) {
   if (std::isnan(v)) return "NaN";
@@ -384,7 +392,7 @@ void RunExecutor::ReportNotFinite(const sema::RunSpec& run, double t) {
   ModelSystem::AsSampled(prog_, rt_copy, copy.data());
   const std::string what = ReportBadStatement(run, t, std::move(copy), std::move(rt_copy),
                                               "a value is not a finite number");
-  obs_.End({out::RunEnd::Reason::kFailed, t, what});
+  obs_.End({out::RunEnd::Reason::kFailed, t, what, QuotedName(what)});
   WarnClamps(run);
 }
 
@@ -547,6 +555,7 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   if (!plan.sampled.empty()) s.output_times = grid.times;
   s.breakpoints = Breakpoints(t0, timer.fintim, run);
   s.s360 = opt_.s360;
+  s.stop = opt_.stop;
   for (sema::SymbolId st : prog_.state_slots) {
     auto rel = run.relerr.find(st);
     auto abs = run.abserr.find(st);
@@ -616,6 +625,10 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   if (y.empty()) {
     // No integrators: the model is a function of TIME only; print it on the grid.
     for (double t : s.output_times) {
+      if (solve::StopRequested(s)) {
+        obs_.End({out::RunEnd::Reason::kFailed, t, "interrupted"});
+        return false;
+      }
       if (!emit(t, y.data())) {
         ReportNotFinite(run, not_finite_at);
         return false;
@@ -644,11 +657,15 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
     ReportNotFinite(run, not_finite_at);
     return false;
   }
+  if (r.status == solve::Result::Status::kStopped) {  // Options::stop
+    obs_.End({out::RunEnd::Reason::kFailed, r.t_end, "interrupted"});
+    return false;
+  }
   if (r.status == solve::Result::Status::kFailed) {
     std::string why = ReportFailure(run, r, system);
     double when =
         system.failed() ? system.fail_time() : SplitSolverMessage(r.message, r.t_end).first;
-    obs_.End({out::RunEnd::Reason::kFailed, when, why});
+    obs_.End({out::RunEnd::Reason::kFailed, when, why, QuotedName(why)});
     WarnClamps(run);
     return false;
   }
@@ -709,6 +726,7 @@ struct Job {
 
   /// The next chain [first, last), or false when every run is handed out.
   bool NextChain(size_t& first, size_t& last) {
+    if (options.stop && options.stop->load()) return false;
     const size_t n = runs.size();
     while (cursor <= n && !runs.Selected(cursor)) ++cursor;
     if (cursor > n) return false;
@@ -883,6 +901,7 @@ JobResult RunAll(const sema::Model& model, const eval::Program& program, const S
   result.failed_runs = job.failed;
   result.stats = std::move(job.stats);
   result.indices = std::move(job.indices);
+  result.stopped = options.stop && options.stop->load();
   observer.Finish();
   return result;
 }

@@ -6,6 +6,7 @@
 // runs at the end. Problems are reported to the DiagnosticSink.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 #include <utility>
@@ -68,6 +69,9 @@ struct Options {
   /// `--compat 360` (docs/compat.md): IBM System/360 short hexadecimal arithmetic for the
   /// model, its FORTRAN, TIME and the integration; CSMP's own RKS step schedule.
   bool s360 = false;
+  /// Set from another thread to stop the job: the run in progress ends after its
+  /// current step (RunEnd kFailed, "interrupted") and no further run starts.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Under --compat 360: an error (located at the run's END card) for each run whose method
@@ -80,6 +84,7 @@ struct JobResult {
   int failed_runs = 0;
   std::vector<solve::Stats> stats;  ///< per run executed, in order
   std::vector<size_t> indices;      ///< the number of each run executed (RunSource)
+  bool stopped = false;             ///< Options::stop ended the job early
 };
 
 JobResult RunAll(const sema::Model& model, const eval::Program& program, const SourceSet& sources,

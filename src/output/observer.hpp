@@ -85,6 +85,8 @@ struct RunEnd {
   Reason reason = Reason::kFinTim;
   double time = 0;
   std::string detail;  ///< FINISH condition or failure text
+  /// kFailed: the variable whose value went wrong ("Y" of "state 'Y' is NaN"), if known.
+  std::string variable = {};
 };
 
 class Observer {

@@ -299,6 +299,7 @@ Result FixedRun::Run() {
       result_.root_index = root;
       return Finish(Result::Status::kRoot, t_next);
     }
+    if (StopRequested(s_)) return Finish(Result::Status::kStopped, t_next);
   }
   return Finish(Result::Status::kFinished, s_.fintim);
 }
@@ -478,6 +479,12 @@ Result RksS360Run::Run() {
       return result_;
     }
     if (!lands && r < 1.0 / 32.0) h = std::fmin(s360::Mul(2.0, h), h_max);
+    if (StopRequested(s_)) {
+      result_.status = Result::Status::kStopped;
+      result_.t_end = t;
+      result_.stats.rhs_evals = stepper_.rhs_evals();
+      return result_;
+    }
   }
   result_.status = Result::Status::kFinished;
   result_.t_end = fintim;

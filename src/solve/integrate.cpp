@@ -311,6 +311,10 @@ bool AdaptiveRun::IntegrateInterval(double lo, double hi) {
     } else {
       system_.AcceptStep(t, y_.data());
     }
+    if (StopRequested(s_)) {
+      backend_->HarvestStats(result_.stats);
+      return Stop(t);
+    }
   }
   backend_->HarvestStats(result_.stats);
   return true;

@@ -7,6 +7,7 @@
 // Breakpoints (STEP/RAMP switching times) are stop-and-restart points.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -84,7 +85,15 @@ struct Settings {
   /// per step, Simpson's rule as the error check) and the fixed-step methods use CSMP's
   /// update formulas. MILNE, STIFF and RKSDP are not available (Integrate fails).
   bool s360 = false;
+  /// Set from another thread to stop the integration after the step in progress
+  /// (Result::Status::kStopped): an interrupt (Ctrl-C in Python) ends a long run promptly.
+  const std::atomic<bool>* stop = nullptr;
 };
+
+/// Whether `s.stop` asks the integration to stop now.
+inline bool StopRequested(const Settings& s) {
+  return s.stop != nullptr && s.stop->load(std::memory_order_relaxed);
+}
 
 /// Called at each output time with the state there; return false to stop.
 using Sampler = std::function<bool(double t, const double* y)>;
