@@ -2,7 +2,6 @@
 // run's rows as NumPy arrays, the command line's listing, CSV and JSON as text, errors
 // as exceptions carrying the diagnostics. The C++ work is session.cpp's; the Python
 // part of the module (exceptions, load, to_pandas) is python_side.cpp's.
-#include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -423,5 +422,8 @@ settings do not affect each other, and one Deck may be run from several threads.
       },
       py::arg("text"), py::arg("name"), py::arg("allow_unset"), py::arg("free_form"),
       py::arg("stacklevel"));
-  py::exec(kPythonSide, m.attr("__dict__"));
+  // Compiled under a file name of its own, so that tracebacks name it.
+  py::module_ builtins = py::module_::import("builtins");
+  py::object code = builtins.attr("compile")(kPythonSide, "<csmp: python_side.hpp>", "exec");
+  builtins.attr("exec")(code, m.attr("__dict__"));
 }

@@ -106,12 +106,14 @@ def test_run_error_keeps_the_rows_before_the_failure(tmp_path):
         csmp.load(path).run()
     e = info.value
     assert str(e) + "\n" == stderr
-    # R = SQRT(1 - TIME) is NaN past TIME 1: the rows up to 1.0 are computed.
-    assert e.run == 1 and e.variable == "R" and e.time > 1.0
-    assert "'R'" in e.detail
+    # R = SQRT(1 - TIME) is NaN past TIME 1: the step over TIME 1 fails (at 1.0177),
+    # so the rows are those before it, up to 0.75.
+    assert e.run == 1 and e.variable == "R" and 1.0 < e.time < 1.25
+    assert e.detail == "'R' is NaN"
     run = e.result.runs[0]
     assert run.failed and e.failed == [run]
-    assert np.array_equal(run.time, [0.0, 0.25, 0.5, 0.75, 1.0])
+    assert np.array_equal(run.time, [0.0, 0.25, 0.5, 0.75])
+    assert out.count("\n1,") == 4
     np.testing.assert_allclose(run["R"], np.sqrt(1.0 - run.time), rtol=1e-12)
     (err,) = e.errors
     assert err.line is not None and "simulation failed" in err.message

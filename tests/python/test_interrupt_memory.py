@@ -12,13 +12,13 @@ import pytest
 
 from conftest import ROOT
 
-# Decay over 10^9 seconds in fixed steps of 10^-3 (10^12 steps: hours), one row at the
-# start and the next only after 10^8 s: the interrupt must be taken between steps,
-# not only at output points.
-LONG = """PARAM K=1.0E-9
+# Decay over 5*10^4 seconds in fixed steps of 10^-4 (5*10^8 steps: minutes), one row at
+# the start and the next only after 10^4 s (10^8 steps): the interrupt must be taken
+# between steps, not only at output points.
+LONG = """PARAM K=1.0E-5
 Y = INTGRL(1.0, -K*Y)
 METHOD RKSFX
-TIMER FINTIM=1.0E9, PRDEL=1.0E8, DELT=1.0E-3
+TIMER FINTIM=5.0E4, PRDEL=1.0E4, DELT=1.0E-4
 PRINT Y
 END
 STOP
@@ -36,7 +36,7 @@ try:
 except KeyboardInterrupt:
     print("interrupted after %.2f s" % (time.monotonic() - start), flush=True)
     # The module is usable again at once.
-    r = csmp.loads({long!r}.replace("1.0E9", "1.0").replace("1.0E8", "0.5")).run()
+    r = csmp.loads({long!r}.replace("5.0E4", "1.0").replace("1.0E4", "0.5")).run()
     print("again", len(r.runs[0].time), flush=True)
 """
 
@@ -47,7 +47,7 @@ def child_env():
     return env
 
 
-@pytest.mark.parametrize("jobs, sweep", [(1, None), (2, {"K": [1e-9, 2e-9, 3e-9]})])
+@pytest.mark.parametrize("jobs, sweep", [(1, None), (2, {"K": [1e-5, 2e-5, 3e-5]})])
 def test_ctrl_c_raises_keyboard_interrupt(jobs, sweep):
     code = CHILD.format(long=LONG, jobs=jobs, sweep=sweep)
     p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
