@@ -10,6 +10,8 @@ import pytest
 import csmp
 from conftest import ROOT, read_cli_csv, run_cli
 
+pytestmark = pytest.mark.filterwarnings("ignore::csmp.CsmpWarning")  # the decks' COMMON card
+
 THESIS = ["program1", "program2", "zigzag", "zigzag2", "stability"]
 
 
