@@ -7,6 +7,11 @@
 # slower than the same source at -O2 (docs/performance.md). The source is Debian's, the
 # version is Debian's: only the compiler flags differ.
 #
+# The static libraries are position-independent: the Python module (a shared object,
+# docs/python.md) links them. SUNDIALS' build makes its static objects so already (the
+# module's link checks it: a shared object refuses absolute relocations); the option says
+# so, and the stamp stays, since the trees built before it link as they are.
+#
 # Idempotent: does nothing when build-deps/sundials already holds this version. On any
 # failure (no network, no deb-src) it says so and exits 0 without a half-installed tree:
 # the build then uses Debian's shared libraries. CSMP_SYSTEM_SUNDIALS=1 skips it.
@@ -77,6 +82,7 @@ log "building SUNDIALS $want (CVODE, ARKODE) with -O2 into build-deps/sundials"
 cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_INSTALL_PREFIX="$work/install" \
   -DCMAKE_INSTALL_LIBDIR=lib -DBUILD_SHARED_LIBS=OFF -DBUILD_STATIC_LIBS=ON \
+  -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
   -DBUILD_ARKODE=ON -DBUILD_CVODE=ON -DBUILD_CVODES=OFF -DBUILD_IDA=OFF -DBUILD_IDAS=OFF \
   -DBUILD_KINSOL=OFF -DEXAMPLES_ENABLE_C=OFF -DEXAMPLES_ENABLE_CXX=OFF -DEXAMPLES_INSTALL=OFF \
   -DBUILD_FORTRAN_MODULE_INTERFACE=OFF >"$work/configure.log" 2>&1 ||

@@ -101,8 +101,8 @@ std::string RenderDiagnostics(const DiagnosticSink& diag, const SourceSet& sourc
   return text;
 }
 
-int LoadDeck(const std::string& name, std::string text, const CommonArgs& args,
-             SourceSet& sources, DiagnosticSink& diag, std::optional<sema::Model>& model,
+int LoadDeck(const std::string& name, std::string text, const CommonArgs& args, SourceSet& sources,
+             DiagnosticSink& diag, std::optional<sema::Model>& model,
              std::unique_ptr<fortran::Library>* library) {
   uint32_t file = sources.Add(SourceFile(name, std::move(text)));
   deck::ReaderOptions reader;
@@ -133,7 +133,6 @@ int LoadDeck(const std::string& name, std::string text, const CommonArgs& args,
   if (diag.has_errors() || !model) return kExitDeckError;
   return kExitOk;
 }
-
 
 bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<SetValue>& sets,
                   sweep::Request& request, DiagnosticSink& diag) {
@@ -208,7 +207,6 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
   return ok;
 }
 
-
 int CheckModelOptions(sema::Model& model, const std::vector<SetValue>& sets,
                       driver::Options& options, DiagnosticSink& diag) {
   if (!ApplySetValues(model, sets, options.overrides, diag)) return kExitUsage;
@@ -242,8 +240,7 @@ int PlanSweep(sema::Model& model, const sweep::Request& request, driver::Options
   return kExitOk;
 }
 
-Executable Compile(const sema::Model& model, fortran::Library* library,
-                   driver::Options& options) {
+Executable Compile(const sema::Model& model, fortran::Library* library, driver::Options& options) {
   Executable e{eval::Compile(model), nullptr};
   if (library) {
     e.fortran = std::make_unique<driver::FortranCaller>(*library, model);

@@ -49,8 +49,8 @@ std::string RenderDiagnostics(const DiagnosticSink& diag, const SourceSet& sourc
 
 /// Parses and analyzes the deck `text` (named `name` in messages) into `model`, its
 /// FORTRAN subprograms into `library`. Returns an exit code (kExitDeckError after errors).
-int LoadDeck(const std::string& name, std::string text, const CommonArgs& args,
-             SourceSet& sources, DiagnosticSink& diag, std::optional<sema::Model>& model,
+int LoadDeck(const std::string& name, std::string text, const CommonArgs& args, SourceSet& sources,
+             DiagnosticSink& diag, std::optional<sema::Model>& model,
              std::unique_ptr<fortran::Library>* library = nullptr);
 
 /// The checks that need no deck; usage errors are reported before the deck is read.
@@ -73,7 +73,6 @@ struct Executable {
   eval::Program program;
   std::unique_ptr<driver::FortranCaller> fortran;
 };
-Executable Compile(const sema::Model& model, fortran::Library* library,
-                   driver::Options& options);
+Executable Compile(const sema::Model& model, fortran::Library* library, driver::Options& options);
 
 }  // namespace csmp::cli

@@ -107,7 +107,8 @@ std::vector<std::string> NameValues(const py::object& given, const char* option)
   }
   for (const py::handle& item : given) {
     if (!py::isinstance<py::str>(item))
-      throw py::type_error(std::string(option) + ": a dict {NAME: VALUE} or a list of 'NAME=VALUE'");
+      throw py::type_error(std::string(option) +
+                           ": a dict {NAME: VALUE} or a list of 'NAME=VALUE'");
     out.push_back(item.cast<std::string>());
   }
   return out;
@@ -390,13 +391,12 @@ settings do not affect each other, and one Deck may be run from several threads.
           "The warnings found when the deck was loaded (csmp.Diagnostic).")
       .def(
           "run",
-          [](const Deck& d, py::object set, py::object method, py::object relerr,
-             py::object abserr, py::object compat, py::object jobs, py::object sweep,
-             py::object zip, py::object samples, py::object seed, py::object dist,
-             py::object design, py::object runs, py::object shard, bool stats, bool summary_only,
-             bool check) {
-            RunKeywords k{set,  method, relerr, abserr, compat, jobs,  sweep,
-                          zip,  samples, seed,  dist,   design, runs,  shard};
+          [](const Deck& d, py::object set, py::object method, py::object relerr, py::object abserr,
+             py::object compat, py::object jobs, py::object sweep, py::object zip,
+             py::object samples, py::object seed, py::object dist, py::object design,
+             py::object runs, py::object shard, bool stats, bool summary_only, bool check) {
+            RunKeywords k{set, method,  relerr, abserr, compat, jobs, sweep,
+                          zip, samples, seed,   dist,   design, runs, shard};
             k.stats = stats;
             k.summary_only = summary_only;
             k.check = check;

@@ -21,8 +21,8 @@ std::shared_ptr<LoadedDeck> LoadDeck(std::string name, std::string text, bool al
   deck->name = std::move(name);
   deck->text = std::move(text);
   deck->common = {deck->name, allow_unset, free_form};
-  deck->rc = cli::LoadDeck(deck->name, deck->text, deck->common, deck->sources, deck->diag,
-                           deck->model);
+  deck->rc =
+      cli::LoadDeck(deck->name, deck->text, deck->common, deck->sources, deck->diag, deck->model);
   // What `csmp run` refuses before any run (a TIMER fault), loading refuses too, as
   // `csmp check` does.
   if (deck->rc == cli::kExitOk && !driver::CheckTimers(*deck->model, {}, deck->diag))
@@ -105,8 +105,7 @@ void RunDeck(const LoadedDeck& deck, const cli::RunArgs& args, bool keep_rows,
   std::optional<sema::Model> model;
   std::unique_ptr<fortran::Library> library;
   out.load_begin = out.diag.diagnostics().size();
-  out.rc = cli::LoadDeck(deck.name, deck.text, deck.common, out.sources, out.diag, model,
-                         &library);
+  out.rc = cli::LoadDeck(deck.name, deck.text, deck.common, out.sources, out.diag, model, &library);
   out.load_end = out.diag.diagnostics().size();
   if (out.rc == cli::kExitOk) out.rc = cli::CheckModelOptions(*model, sets, options, out.diag);
   std::optional<sweep::Plan> plan;
