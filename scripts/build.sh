@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds the csmp program (g++, RelWithDebInfo, Ninja) into ./build;
-# the program is ./build/csmp. Extra arguments go to the configure step.
+# the program is ./build/csmp, and the Python module build/python/csmp*.so when pybind11
+# is installed (docs/python.md). Extra arguments go to the configure step.
 # CSMP_JOBS sets the parallel jobs (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,6 +15,15 @@ source scripts/common.sh
 cxx=$(compiler_arg build g++)
 cmake -S . -B build -G Ninja "$cxx" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_COMPILE_WARNING_AS_ERROR=OFF -DCSMP_SANITIZE=OFF -DCSMP_FUZZ=OFF "$@"
-echo "build.sh: building csmp with -j${jobs}" >&2
-cmake --build build -j "${jobs}" --target csmp
-echo "build.sh: done: ./build/csmp" >&2
+# The Python module too, when CMake found pybind11 (docs/python.md).
+targets=(csmp)
+if grep -q '^CSMP_PYTHON_BUILD_DONE:INTERNAL=ON' build/CMakeCache.txt; then
+  targets+=(csmp_python)
+fi
+echo "build.sh: building ${targets[*]} with -j${jobs}" >&2
+cmake --build build -j "${jobs}" --target "${targets[@]}"
+if [[ ${#targets[@]} -gt 1 ]]; then
+  echo "build.sh: done: ./build/csmp, the Python module in ./build/python" >&2
+else
+  echo "build.sh: done: ./build/csmp (no Python module: pybind11 not found)" >&2
+fi

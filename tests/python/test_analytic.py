@@ -77,3 +77,16 @@ def test_deck_properties():
     with pytest.raises(KeyError, match="did you mean 'Y'"):
         run["YY"]
     assert math.isclose(run.params["K"], 0.5)
+
+
+def test_zip_runs_and_stats():
+    deck = csmp.loads(DECAY, name="decay.csmp")
+    result = deck.run(zip={"K": [0.5, 1.0, 2.0], "Y0": [1.0, 2.0, 3.0]}, runs=[1, 3], stats=True,
+                      relerr=1e-10, abserr=1e-12)
+    assert [r.number for r in result] == [1, 3]
+    assert [r.varied for r in result] == [{"K": 0.5, "Y0": 1.0}, {"K": 2.0, "Y0": 3.0}]
+    for r in result:
+        np.testing.assert_allclose(r["Y"], r.varied["Y0"] * np.exp(-r.varied["K"] * r.time),
+                                   rtol=1e-7)
+        assert r.stats["steps"] > 0 and r.stats["rhs_evals"] >= 4 * r.stats["steps"]
+    assert deck.run().runs[0].stats is None
