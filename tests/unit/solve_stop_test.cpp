@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "solve/solver.hpp"
@@ -61,7 +62,7 @@ TEST_P(StopTest, EndsAfterTheStepInProgress) {
   ASSERT_GE(sys.raised_at, 0.3);
   EXPECT_EQ(r.t_end, sys.raised_at);  // no step after the one that raised it
   EXPECT_LT(r.t_end, 1.0);
-  EXPECT_LE(rows.back(), r.t_end);
+  EXPECT_LE(rows.back(), r.t_end + 1e-12);      // a grid time and a step time: roundoff apart
   EXPECT_NEAR(y[0], std::exp(-r.t_end), 1e-4);  // the state where it stopped
 }
 
@@ -77,13 +78,15 @@ TEST_P(StopTest, WithoutTheFlagTheRunFinishes) {
   EXPECT_EQ(r.t_end, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, StopTest,
-                         ::testing::Values(Case{Method::kRks, false}, Case{Method::kMilne, false},
-                                           Case{Method::kRksfx, false}, Case{Method::kRks, true}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           const char* names[] = {"Rks", "Milne", "Rksfx", "Rks360"};
-                           return names[info.index];
-                         });
+const Case kCases[] = {
+    {Method::kRks, false}, {Method::kMilne, false}, {Method::kRksfx, false}, {Method::kRks, true}};
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& param) {
+  const char* names[] = {"Rks", "Milne", "Rksfx", "Rks360"};
+  return names[param.index];
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, StopTest, ::testing::ValuesIn(kCases), CaseName);
 
 }  // namespace
 }  // namespace csmp::solve
