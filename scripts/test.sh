@@ -206,12 +206,23 @@ python_suite() {
     summary+=("python: skipped (pybind11 not found; scripts/setup.sh installs it)")
     return 0
   fi
-  if ! compgen -G "$bdir/python/csmp*.so" >/dev/null; then
+  if [[ -n "$targets" && " $targets " != *" csmp_python "* ]]; then
+    summary+=("python: skipped (CSMP_TEST_TARGETS does not name csmp_python)")
+    return 0
+  fi
+  local dir out rc
+  dir=$(cd "$bdir" && pwd)
+  if ! compgen -G "$dir/python/csmp*.so" >/dev/null; then
     summary+=("python: no $bdir/python/csmp*.so (build failed)")
     return 1
   fi
-  PYTHONPATH="$root/$bdir/python" CSMP_BINARY="$root/$bdir/csmp" CSMP_SOURCE_DIR="$root" \
-    /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+  out=$(mktemp)
+  PYTHONPATH="$dir/python" CSMP_BINARY="$dir/csmp" CSMP_SOURCE_DIR="$root" \
+    /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python 2>&1 | tee "$out"
+  rc=${PIPESTATUS[0]}
+  summary+=("python: $(grep -E '[0-9]+ (passed|failed)' "$out" | tail -1)")
+  rm -f "$out"
+  return "$rc"
 }
 if skipped python; then
   summary+=("python: skipped (CSMP_SKIP)")
