@@ -231,12 +231,15 @@ void RunExecutor::WarnClamps(const sema::RunSpec& run) {
   for (size_t i = 0; i < rt_.tables.size(); ++i) {
     const eval::TableRuntime& t = rt_.tables[i];
     if (!t.clamped) continue;
-    diag_.Warning(
-        run.tables[i].loc,
+    // Said at the call that went outside (a table can have several), the table beside it.
+    const SourceLoc* call = eval::TableCallAt(prog_, t.clamp_at);
+    Diagnostic& d = diag_.Warning(
+        call ? *call : run.tables[i].loc,
         fmt::format("run {}: input {:.6g} to FUNCTION {} is {} its range [{:.6g}, "
                     "{:.6g}] at TIME = {:.6g}; the {} value is used",
                     run.index, t.clamp_input, model_.tables[i], t.above ? "above" : "below",
                     t.x.front(), t.x.back(), t.clamp_time, t.above ? "last" : "first"));
+    if (call) DiagnosticSink::AddNote(d, run.tables[i].loc, "the table is given here");
   }
 }
 
@@ -329,6 +332,15 @@ void RunExecutor::AddFortranError(Diagnostic& d) {
 std::string RunExecutor::ReportFailure(const sema::RunSpec& run, const solve::Result& r,
                                        const ModelSystem& system) {
   auto [time, why] = SplitSolverMessage(r.message, r.t_end);
+  if (!system.failed() && r.bad_state >= 0) {  // a step's update left a state without a value
+    const sema::Symbol& s = model_.symbols[prog_.state_slots[static_cast<size_t>(r.bad_state)]];
+    std::string what = fmt::format("state '{}' is {}", s.name, ShowValue(r.bad_value));
+    Diagnostic& d = diag_.Error(
+        run.end_loc,
+        fmt::format("run {}: simulation failed at TIME = {:.6g}: {}", run.index, time, what));
+    DiagnosticSink::AddNote(d, s.defined_at, fmt::format("'{}' is integrated here", s.name));
+    return what;
+  }
   if (!system.failed()) {
     Diagnostic& d = diag_.Error(
         run.end_loc,
@@ -363,14 +375,25 @@ std::string RunExecutor::ReportBadStatement(const sema::RunSpec& run, double tim
   rt_copy.fault = {};
   const eval::StatementMark* bad = eval::FindBadStatement(prog_.dynamic, copy.data(), &rt_copy);
   std::string what = bad ? fmt::format("{} is {}", bad->what, ShowValue(copy[bad->slot])) : why;
-  if (rt_copy.fault.kind != eval::RuntimeFault::Kind::kNone)
-    what = eval::DescribeFault(rt_copy.fault, model_);
+  const bool fault = rt_copy.fault.kind != eval::RuntimeFault::Kind::kNone;
+  if (fault) what = eval::DescribeFault(rt_copy.fault, model_);
   if (bad && bad->runaway) what = bad->what;
+  // A FORTRAN subprogram that failed is the cause; the NaN it left is only the symptom.
+  const fortran::RunStatus* fortran_error =
+      opt_.fortran && opt_.fortran->error() ? &*opt_.fortran->error() : nullptr;
+  if (fortran_error) what = fortran::ToDiagnostic(*fortran_error).message;
   Diagnostic& d = diag_.Error(
       run.end_loc,
       fmt::format("run {}: simulation failed at TIME = {:.6g}: {}", run.index, time, what));
+  if (fortran_error) {
+    DiagnosticSink::AddNote(d, fortran_error->loc, "the subprogram fails here");
+    if (bad) DiagnosticSink::AddNote(d, bad->loc, fmt::format("{} is computed here", bad->what));
+    return what;
+  }
   if (bad && bad->runaway) {
     DiagnosticSink::AddNote(d, bad->loc, "the block begins here");
+  } else if (bad && fault) {  // the NaN is the fault's mark, not a value of the model
+    DiagnosticSink::AddNote(d, bad->loc, fmt::format("in {}", bad->what));
   } else if (bad) {
     DiagnosticSink::AddNote(
         d, bad->loc, fmt::format("{} becomes {} here", bad->what, ShowValue(copy[bad->slot])));
@@ -426,17 +449,20 @@ bool RunExecutor::SegmentOk(const sema::RunSpec& run, const char* segment, const
     if (bad) DiagnosticSink::AddNote(d, bad->loc, fmt::format("in {}", bad->what));
     return false;
   }
+  // A failed CALL leaves NaN in its block's flag, which looks like a runaway loop: the
+  // subprogram's own error is the cause.
+  if (opt_.fortran && opt_.fortran->error()) {
+    const fortran::RunStatus& e = *opt_.fortran->error();
+    Diagnostic& d = diag_.Error(run.end_loc, fmt::format("run {}: {} failed: {}", run.index, segment,
+                                                         fortran::ToDiagnostic(e).message));
+    DiagnosticSink::AddNote(d, e.loc, "the subprogram fails here");
+    if (runaway != nullptr) DiagnosticSink::AddNote(d, runaway->loc, "in the block that begins here");
+    return false;
+  }
   if (runaway != nullptr) {
     Diagnostic& d = diag_.Error(
         run.end_loc, fmt::format("run {}: {} failed: {}", run.index, segment, runaway->what));
     DiagnosticSink::AddNote(d, runaway->loc, "the block begins here");
-    return false;
-  }
-  if (opt_.fortran && opt_.fortran->error()) {
-    Diagnostic& d = diag_.Error(
-        run.end_loc, fmt::format("run {}: a FORTRAN subprogram failed in {}", run.index, segment));
-    d.notes.push_back(fortran::ToDiagnostic(*opt_.fortran->error()));
-    d.notes.back().severity = Severity::kNote;
     return false;
   }
   // A NaN or an infinity is no value: the segment failed at the first statement giving one

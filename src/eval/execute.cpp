@@ -50,6 +50,8 @@ std::string DescribeFault(const RuntimeFault& f, const sema::Model& model) {
     case RuntimeFault::Kind::kSubscript:
       return fmt::format("subscript {} of '{}' is outside its bounds, 1 to {}", f.value,
                          array_name(f.where), f.bound);
+    case RuntimeFault::Kind::kIntegerDivide:
+      return fmt::format("INTEGER division by zero ({:.10g}/0)", f.value);
     case RuntimeFault::Kind::kImplicit: {
       const sema::ImplicitLoop& loop = model.implicit_loops.at(static_cast<size_t>(f.where));
       std::string names = model.symbols[loop.output].name;
@@ -61,6 +63,16 @@ std::string DescribeFault(const RuntimeFault& f, const sema::Model& model) {
     }
   }
   return "";
+}
+
+const SourceLoc* TableCallAt(const Program& p, const Instr* at) {
+  for (const Block* b : {&p.initial, &p.ics, &p.breakpoints, &p.dynamic, &p.terminal, &p.finish}) {
+    if (b->code.empty() || at < b->code.data() || at >= b->code.data() + b->code.size()) continue;
+    const auto pc = static_cast<int32_t>(at - b->code.data());
+    for (const auto& [call_pc, loc] : b->table_calls)
+      if (call_pc == pc) return &loc;
+  }
+  return nullptr;
 }
 
 double InterpolateLinear(const TableRuntime& t, double x) {

@@ -59,10 +59,13 @@ inline double PowInt(double x, double n_real) {
   return negative ? A::Div(1.0, result) : result;
 }
 
-inline double IntegerDivide(double a, double b) {
-  // FORTRAN INTEGER division truncates toward zero; division by zero is left to
-  // produce Inf/NaN so that the driver reports the statement.
-  return std::trunc(a / b);
+/// FORTRAN INTEGER division truncates toward zero. An INTEGER has no infinity: division by
+/// zero gives NaN (so that the driver finds the statement) and records the fault.
+inline double IntegerDivide(double a, double b, Runtime* rt) {
+  if (b != 0) return std::trunc(a / b);
+  if (rt != nullptr && rt->fault.kind == RuntimeFault::Kind::kNone)
+    rt->fault = {RuntimeFault::Kind::kIntegerDivide, -1, a, 0};
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 inline double Truth(bool b) { return b ? 1.0 : 0.0; }
@@ -86,7 +89,7 @@ inline bool SwitchedOn(double t, double p, double interval_end) {
 }
 
 /// Records the first input outside the range and returns the end value, or false.
-bool Clamp(TableRuntime& t, double v, double time, double& out) {
+bool Clamp(TableRuntime& t, const Instr& in, double v, double time, double& out) {
   bool below = v < t.x.front();
   if (!below && !(v > t.x.back())) return false;
   if (!t.clamped) {
@@ -94,6 +97,7 @@ bool Clamp(TableRuntime& t, double v, double time, double& out) {
     t.above = !below;
     t.clamp_time = time;
     t.clamp_input = v;
+    t.clamp_at = &in;
   }
   out = below ? t.y.front() : t.y.back();
   return true;
@@ -104,7 +108,7 @@ double TableValue(const Instr& in, const double* s, Runtime* rt) {
   const double v = s[in.a];
   double out;
   if (std::isnan(v)) return v;
-  if (Clamp(t, v, s[in.c], out)) return out;
+  if (Clamp(t, in, v, s[in.c], out)) return out;
   return in.op == Opcode::kAfgen ? InterpolateLinear(t, v) : InterpolateQuadratic(t, v);
 }
 
@@ -742,7 +746,7 @@ template <class A>
       s[in.dst] = A::Div(a, s[in.b]);
       break;
     case Opcode::kIDiv:
-      s[in.dst] = IntegerDivide(a, s[in.b]);
+      s[in.dst] = IntegerDivide(a, s[in.b], rt);
       break;
     case Opcode::kPow:
       s[in.dst] = std::pow(a, s[in.b]);

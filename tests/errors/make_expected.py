@@ -108,7 +108,7 @@ E = {
   # at 0, 0.5, ..., 3), and I = 4 in TERMINAL; A has 3 elements.
   'store_out_of_bounds': [(10, 1, 'error', "run 1: simulation failed at TIME = 3: subscript 4 "
                            "of 'A' is outside its bounds, 1 to 3",
-                           [(7, 7, "'A(I)' becomes NaN here")])],
+                           [(7, 7, "in 'A(I)'")])],
   'terminal_store_bounds': [(9, 1, 'error', "run 1: TERMINAL failed: subscript 4 of 'A' is "
                              "outside its bounds, 1 to 3", [(7, 4, "in 'A(I)'")])],
   # F = X*X + 1 > X for every X: no root, so INITIAL stops after 100 iterations.
@@ -804,20 +804,19 @@ E.update({
      []),
   ],
   'fortran_array_bounds_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (9, 7, 'in RATE: array subscript out of bounds: subscript 1 of A is 4, the '
-                'bounds are 1:3')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: array subscript out of bounds: subscript 1 of A is 4, the bounds are 1:3",
+     [(9, 7, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_sqrt_negative_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (7, 14, 'in RATE: SQRT of a negative argument')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: SQRT of a negative argument",
+     [(7, 14, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_division_by_zero_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (8, 12, 'in RATE: INTEGER division by zero')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: INTEGER division by zero",
+     [(8, 12, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'fortran_recursive': [
     (7, 23, 'error', 'FUNCTION RATE refers to itself (FORTRAN IV has no recursion)',
@@ -1022,9 +1021,9 @@ E.update({
      [(9, 7, "'SHIFT' is defined here")]),
   ],
   'fortran_log_runtime': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (7, 14, 'in RATE: logarithm of an argument <= 0')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: logarithm of an argument <= 0",
+     [(7, 14, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'runtime_fixed_step_blowup': [
     (6, 1, 'error', "run 1: simulation failed at TIME = 0.1: rate of 'Y' is +Inf",
@@ -1037,7 +1036,7 @@ E.update({
   'runtime_subscript_variable': [
     (12, 1, 'error', "run 1: simulation failed at TIME = 0.851413: subscript 4 of 'A' is "
                     'outside its bounds, 1 to 3',
-     [(7, 7, "'Z' becomes NaN here")]),
+     [(7, 7, "in 'Z'")]),
   ],
   'param_list_continued': [
     (3, 4, 'error', 'expected number',
@@ -1161,10 +1160,9 @@ E.update({
 # -- diagnostics: hangs, cascades, wrong or vague messages --
 E.update({
   'fortran_infinite_loop': [
-    (4, 1, 'error', "run 1: simulation failed at TIME = 0: rate of 'Y' is NaN",
-     [(2, 4, "rate of 'Y' becomes NaN here"),
-      (8, 7, 'in RATE: stopped: more than 1000000 jumps back in one call (a loop that never '
-             'ends?)')]),
+    (4, 1, 'error', "run 1: simulation failed at TIME = 0: in RATE: stopped: more than 1000000 jumps back in one call (a loop that never ends?)",
+     [(8, 7, 'the subprogram fails here'),
+      (2, 4, "rate of 'Y' is computed here")]),
   ],
   'timer_stiff_delmax_tiny': [
     (4, 19, 'error', 'FINTIM 1 with DELMAX 1e-300 asks for more than 1000000000 steps (1e+300)',
@@ -1351,6 +1349,102 @@ EXIT.update({
     'fortran_infinite_loop': 1, 'timer_prdel_not_divisor': 0, 'timer_prdel_above_fintim': 0,
     'timer_delt_above_prdel': 0,
 })
+# -- the cause of a failure, and cards that would otherwise say nothing --
+E.update({
+  'function_no_name': [
+    (2, 10, 'error', "expected the table's name between FUNCTION and '='", []),
+  ],
+  # I = 0, so J = 1/I divides an INTEGER by zero: no infinity, the division is the cause.
+  'runtime_integer_division_zero': [
+    (7, 1, 'error', 'run 1: simulation failed at TIME = 0: INTEGER division by zero (1/0)',
+     [(4, 4, "in 'J'")]),
+  ],
+  # X*X + 1 = X has no real root once the STEP is 1, from TIME 0.5 on.
+  'runtime_impl_dynamic_fails': [
+    (7, 1, 'error', "run 1: simulation failed at TIME = 0.5: the implicit loop of 'X' (IMPL at "
+                    'line 2: X, F) did not converge to the error bound 1e-06 in 100 iterations',
+     [(2, 4, "in implicit loop of 'X'")]),
+  ],
+})
+EXIT.update({'runtime_integer_division_zero': 1, 'runtime_impl_dynamic_fails': 1})
+E.update({
+  # FINTIM = 1E300 with the defaults: the steps grow until an update overflows; the state
+  # that lost its value is named.
+  'timer_fintim_huge': [
+    (4, 1, 'error', "run 1: simulation failed at TIME = 3e+292: state 'Y' is +Inf",
+     [(2, 4, "'Y' is integrated here")]),
+  ],
+})
+EXIT.update({'timer_fintim_huge': 1})
+E.update({
+  # TAB covers TIME 0 to 0.5 and the run goes on to 1: said once, at the call.
+  'afgen_out_of_range': [
+    (3, 20, 'warning', 'run 1: input 0.54836 to FUNCTION TAB is above its range [0, 0.5] at '
+                       'TIME = 0.54836; the last value is used',
+     [(2, 1, 'the table is given here')]),
+  ],
+})
+EXIT.update({'afgen_out_of_range': 0})
+E.update({
+  'procedure_output_not_computed': [
+    (3, 14, 'error', "output 'W' of PROCEDURE 'CLIP' is not computed in its body", []),
+  ],
+})
+E.update({
+  'fortran_builtin_name': [
+    (6, 7, 'error', "a FUNCTION cannot be named 'SQRT', the name of a built-in function: the "
+                    "model's calls of SQRT would not reach it",
+     []),
+  ],
+  'fortran_function_no_result': [
+    (6, 7, 'error', 'FUNCTION RATE never assigns a value to RATE, which is what it returns', []),
+  ],
+})
+E.update({
+  'format_i_for_real': [
+    (4, 19, 'error', "FORMAT 10 edits 'Y', a REAL, with an I descriptor: it is for INTEGER "
+                     '(FIXED) values; use F or E',
+     []),
+  ],
+  'fortran_write_edit_type': [
+    (6, 1, 'error', 'run 1: TERMINAL failed: in SHOW: FORMAT 10 edits value 1 of this WRITE, a '
+                    'REAL, with an I descriptor (it is for INTEGER values; use F or E)',
+     [(9, 7, 'the subprogram fails here'), (4, 7, 'in the block that begins here')]),
+  ],
+  'fortran_call_fails_in_terminal': [
+    (6, 1, 'error', 'run 1: TERMINAL failed: in SHOW: SQRT of a negative argument',
+     [(9, 11, 'the subprogram fails here'), (4, 7, 'in the block that begins here')]),
+  ],
+})
+EXIT.update({'fortran_write_edit_type': 1, 'fortran_call_fails_in_terminal': 1})
+E.update({
+  'nosort_computed_goto_real': [
+    (5, 23, 'error', 'the index of a computed GO TO must be INTEGER (a FIXED name or an integer '
+                     'expression)',
+     []),
+  ],
+})
+E.update({
+  'nosort_reads_later': [
+    (4, 15, 'warning', "'W' is read here before DYNAMIC computes it: a NOSORT section runs where "
+                       'it stands, so it sees the value of the evaluation before (0 at the '
+                       'first)',
+     [(6, 4, "'W' is computed here")]),
+  ],
+})
+EXIT.update({'nosort_reads_later': 0})
+E.update({
+  'function_twice': [
+    (3, 1, 'warning', 'FUNCTION TAB is given twice before the same END: this table replaces the '
+                      'first',
+     [(2, 1, 'first given here')]),
+  ],
+  'print_duplicate': [
+    (4, 10, 'warning', "'Y' is named twice on this PRINT card: it is listed once",
+     [(4, 7, 'first named here')]),
+  ],
+})
+EXIT.update({'function_twice': 0, 'print_duplicate': 0})
 # -- end of diagnostics --
 
 
