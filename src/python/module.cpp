@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/exit_codes.hpp"
+#include "cli/listing.hpp"
 #include "python/python_side.hpp"
 #include "python/session.hpp"
 
@@ -380,6 +381,13 @@ settings do not affect each other, and one Deck may be run from several threads.
       .def_property_readonly("states", &Deck::States, "The integrators' outputs (INTGRL).")
       .def_property_readonly("print", &Deck::Print,
                              "The first run's PRINT variables (the columns of its rows).")
+      .def_property_readonly(
+          "translator_listing",
+          [](const Deck& d) {
+            return csmp::cli::TranslatorListing(d.loaded().sources.Get(0), d.model());
+          },
+          "The translator listing `csmp run --listing` prints before the table: the deck "
+          "echoed, the OUTPUT VARIABLE SEQUENCE (the sorted order) and counts.")
       .def_property_readonly(
           "runs_count", [](const Deck& d) { return d.model().runs.size(); },
           "How many runs the deck makes (END cards, multi-valued PARAM).")

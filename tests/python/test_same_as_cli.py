@@ -76,8 +76,11 @@ def test_listing_json_and_summary_equal_cli(tmp_cwd, tmp_path):
     _, json_text, _ = run_cli(path, "--format", "json", "--sweep", "K=0.5,1.5", cwd=tmp_cwd)
     summary = tmp_path / "summary.csv"
     run_cli(path, "--sweep", "K=0.5,1.5", "--summary", summary, "--summary-only", cwd=tmp_cwd)
-    result = csmp.load(path).run(sweep={"K": [0.5, 1.5]})
+    _, with_listing, _ = run_cli(path, "--listing", cwd=tmp_cwd)
+    deck = csmp.load(path)
+    result = deck.run(sweep={"K": [0.5, 1.5]})
     assert result.listing == table
+    assert deck.translator_listing + deck.run().listing == with_listing
     assert result.json == json_text
     assert result.summary_csv == summary.read_text()
     only = csmp.load(path).run(sweep={"K": [0.5, 1.5]}, summary_only=True)
