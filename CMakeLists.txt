@@ -31,9 +31,23 @@ find_package(Boost 1.74 REQUIRED)
 # Debian's shared libraries. Same version, same results; only the speed differs.
 set(CSMP_SUNDIALS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build-deps/sundials"
     CACHE PATH "prefix of an optimised SUNDIALS build (empty: Debian's libsundials-dev)")
+# METHOD STIFF's sparse Jacobians use SUNDIALS' KLU linear solver (SuiteSparse's KLU from
+# libsuitesparse-dev); both SUNDIALS builds have it.
 set(_csmp_sundials_components cvode arkode nvecserial sunmatrixdense sunlinsoldense
-    sunnonlinsolfixedpoint sunnonlinsolnewton)
-if(CSMP_SUNDIALS_DIR AND EXISTS "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials/SUNDIALSConfig.cmake")
+    sunmatrixsparse sunlinsolklu sunnonlinsolfixedpoint sunnonlinsolnewton)
+if(CSMP_SUNDIALS_DIR AND EXISTS "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials/SUNDIALSConfig.cmake"
+   AND NOT EXISTS "${CSMP_SUNDIALS_DIR}/lib/libsundials_sunlinsolklu.a")
+  # A tree built before KLU was enabled: scripts/build-sundials.sh rebuilds it (its version
+  # stamp changed); until then Debian's libraries, which have KLU, are used.
+  message(WARNING "${CSMP_SUNDIALS_DIR} has no KLU linear solver (run scripts/build-sundials.sh); "
+                  "using Debian's libsundials-dev")
+  set(_csmp_sundials_tree_ok OFF)
+elseif(CSMP_SUNDIALS_DIR AND EXISTS "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials/SUNDIALSConfig.cmake")
+  set(_csmp_sundials_tree_ok ON)
+else()
+  set(_csmp_sundials_tree_ok OFF)
+endif()
+if(_csmp_sundials_tree_ok)
   # SUNDIALS_DIR is forced: a tree first configured before the optimised build existed
   # would otherwise keep the cached path to Debian's libraries.
   set(SUNDIALS_DIR "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials" CACHE PATH "" FORCE)
@@ -74,8 +88,9 @@ csmp_stage(csmp_parse src/parse csmp_deck Boost::headers)
 csmp_stage(csmp_sema src/sema csmp_parse csmp_fortran)
 csmp_stage(csmp_eval src/eval csmp_sema)
 csmp_stage(csmp_solve src/solve csmp_base SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial
-           SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunnonlinsolfixedpoint
-           SUNDIALS::sunnonlinsolnewton Eigen3::Eigen)
+           SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse
+           SUNDIALS::sunlinsolklu SUNDIALS::sunnonlinsolfixedpoint SUNDIALS::sunnonlinsolnewton
+           Eigen3::Eigen)
 csmp_stage(csmp_output src/output csmp_base nlohmann_json::nlohmann_json)
 csmp_stage(csmp_driver src/driver csmp_eval csmp_solve csmp_output csmp_fortran)
 csmp_stage(csmp_fortran src/fortran csmp_base)

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Builds SUNDIALS (CVODE, ARKODE; serial; static) with -O2 from Debian 12's own source
-# package into build-deps/sundials, where CMakeLists.txt finds it.
+# Builds SUNDIALS (CVODE, ARKODE; serial; static; with the KLU sparse linear solver) with
+# -O2 from Debian 12's own source package into build-deps/sundials, where CMakeLists.txt
+# finds it. KLU itself is Debian's libsuitesparse-dev (scripts/setup.sh installs it).
 #
 # Why: Debian 12's libsundials-dev (6.4.1+dfsg1-3) is compiled without optimisation (its
 # CMake build type was empty, so no -O flag), and SUNDIALS' vector kernels run 1.3-3.7x
 # slower than the same source at -O2 (docs/performance.md). The source is Debian's, the
 # version is Debian's: only the compiler flags differ.
 #
-# Idempotent: does nothing when build-deps/sundials already holds this version. On any
+# Idempotent: does nothing when build-deps/sundials already holds this version and build
+# (the stamp is Debian's version plus the build's own revision: a tree of an older
+# revision, e.g. one built before KLU was enabled, is rebuilt). On any
 # failure (no network, no deb-src) it says so and exits 0 without a half-installed tree:
 # the build then uses Debian's shared libraries. CSMP_SYSTEM_SUNDIALS=1 skips it.
 set -euo pipefail
@@ -21,13 +24,21 @@ if [[ "${CSMP_SYSTEM_SUNDIALS:-0}" == 1 ]]; then
   log "CSMP_SYSTEM_SUNDIALS=1: using Debian's libsundials-dev as installed"
   exit 0
 fi
-want=$(dpkg-query -W -f='${Version}' libsundials-dev 2>/dev/null || true)
-if [[ -z "$want" ]]; then
+version=$(dpkg-query -W -f='${Version}' libsundials-dev 2>/dev/null || true)
+if [[ -z "$version" ]]; then
   log "libsundials-dev is not installed (run scripts/setup.sh first)"
   exit 1
 fi
+# The build's revision: bump it whenever the configure options below change.
+want="$version+csmp2-klu"
+klu_include=/usr/include/suitesparse
+klu_libdir=/usr/lib/x86_64-linux-gnu
+if [[ ! -f "$klu_include/klu.h" ]]; then
+  log "KLU (libsuitesparse-dev) is not installed (run scripts/setup.sh first)"
+  exit 1
+fi
 if [[ -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; then
-  log "build-deps/sundials already holds SUNDIALS $want at -O2; nothing to do"
+  log "build-deps/sundials already holds SUNDIALS $want at -O2 (KLU); nothing to do"
   exit 0
 fi
 
@@ -63,23 +74,24 @@ if ! grep -qs . "$work"/parts/*; then
 fi
 apt=(apt-get -o Dir::Etc::SourceList=/dev/null -o Dir::Etc::SourceParts="$work/parts"
      -o Dir::State::Lists="$work/lists" -o Debug::NoLocking=1)
-log "fetching Debian's source package sundials=$want"
+log "fetching Debian's source package sundials=$version"
 "${apt[@]}" update -qq >/dev/null 2>&1 || fallback "apt-get update of the deb-src list failed"
-(cd "$work" && "${apt[@]}" source --download-only -qq "sundials=$want" >/dev/null 2>&1) ||
-  fallback "apt-get source sundials=$want failed"
+(cd "$work" && "${apt[@]}" source --download-only -qq "sundials=$version" >/dev/null 2>&1) ||
+  fallback "apt-get source sundials=$version failed"
 orig=$(find "$work" -maxdepth 1 -name 'sundials_*.orig.tar.*' | head -n 1)
 [[ -n "$orig" ]] || fallback "the source package has no orig tarball"
 tar -C "$work" -xf "$orig"
 src=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'sundials-*' | head -n 1)
 [[ -n "$src" ]] || fallback "the orig tarball has no sundials-* folder"
 
-log "building SUNDIALS $want (CVODE, ARKODE) with -O2 into build-deps/sundials"
+log "building SUNDIALS $version (CVODE, ARKODE, KLU) with -O2 into build-deps/sundials"
 cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_INSTALL_PREFIX="$work/install" \
   -DCMAKE_INSTALL_LIBDIR=lib -DBUILD_SHARED_LIBS=OFF -DBUILD_STATIC_LIBS=ON \
   -DBUILD_ARKODE=ON -DBUILD_CVODE=ON -DBUILD_CVODES=OFF -DBUILD_IDA=OFF -DBUILD_IDAS=OFF \
   -DBUILD_KINSOL=OFF -DEXAMPLES_ENABLE_C=OFF -DEXAMPLES_ENABLE_CXX=OFF -DEXAMPLES_INSTALL=OFF \
-  -DBUILD_FORTRAN_MODULE_INTERFACE=OFF >"$work/configure.log" 2>&1 ||
+  -DBUILD_FORTRAN_MODULE_INTERFACE=OFF -DENABLE_KLU=ON -DKLU_INCLUDE_DIR="$klu_include" \
+  -DKLU_LIBRARY_DIR="$klu_libdir" >"$work/configure.log" 2>&1 ||
   fallback "configuring SUNDIALS failed (see a rerun's output)"
 cmake --build "$work/build" -j "${CSMP_JOBS:-2}" >"$work/build.log" 2>&1 ||
   fallback "building SUNDIALS failed"

@@ -7,7 +7,8 @@
 # Debian's source package into build-deps/ (scripts/build-sundials.sh), also idempotent.
 set -euo pipefail
 
-# Build: compiler, CMake, Ninja and the five libraries (header-only ones included).
+# Build: compiler, CMake, Ninja and the libraries (header-only ones included; KLU from
+# libsuitesparse-dev is the sparse linear solver of METHOD STIFF).
 # Test: GoogleTest. Sanitize and fuzz: clang 14 with its runtime (ASan, UBSan,
 # libFuzzer live in libclang-rt-14-dev). Format check: clang-format. Plot: gnuplot.
 # JUnit report schema check (tests/junit.xsd): xmllint from libxml2-utils.
@@ -22,6 +23,7 @@ PACKAGES=(
   libcli11-dev
   libboost-dev
   libsundials-dev
+  libsuitesparse-dev
   libgtest-dev
   libfmt-dev
   nlohmann-json3-dev

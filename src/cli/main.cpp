@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -60,6 +61,8 @@ struct RunArgs {
   std::string method;
   std::string relerr, abserr;  ///< as given: read like a RELERR/ABSERR card's value
   std::string compat;          ///< --compat 360
+  std::string jacobian;        ///< --jacobian auto|dense|sparse|dq
+  bool jacobian_check = false;
   bool stats = false;
   bool dump_program = false;
   bool listing = false;
@@ -252,6 +255,29 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
       ok = false;
     }
   }
+  if (!args.jacobian.empty()) {
+    static const std::vector<std::pair<std::string, solve::JacobianMode>> kModes = {
+        {"auto", solve::JacobianMode::kAuto},
+        {"dense", solve::JacobianMode::kDense},
+        {"sparse", solve::JacobianMode::kSparse},
+        {"dq", solve::JacobianMode::kDq}};
+    auto it = std::find_if(kModes.begin(), kModes.end(),
+                           [&](const auto& m) { return m.first == args.jacobian; });
+    if (it != kModes.end()) {
+      options.jacobian = it->second;
+    } else {
+      Diagnostic& d = diag.Error(
+          {}, fmt::format("unknown --jacobian '{}' (auto, dense, sparse or dq: METHOD STIFF's "
+                          "Jacobian, docs/methods.md)",
+                          args.jacobian));
+      std::string near = ClosestName(Upper(args.jacobian), {"AUTO", "DENSE", "SPARSE", "DQ"});
+      std::transform(near.begin(), near.end(), near.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (!near.empty()) DiagnosticSink::AddNote(d, {}, fmt::format("did you mean '{}'?", near));
+      ok = false;
+    }
+  }
+  options.jacobian_check = args.jacobian_check;
   if (args.listing && args.format != "table") {
     diag.Error({},
                fmt::format("--listing goes with the printed table, not --format {}", args.format));
@@ -537,7 +563,14 @@ int Run(const CommonArgs& common, const RunArgs& args) {
       const solve::Stats& s = result.stats[i];
       std::cerr << "run " << result.indices[i] << ": steps " << s.steps << ", rhs evaluations "
                 << s.rhs_evals << ", failed steps " << s.failed_steps << ", restarts " << s.restarts
-                << ", switching events " << s.events << "\n";
+                << ", switching events " << s.events;
+      if (!s.jacobian.empty())
+        std::cerr << ", jacobian evaluations " << s.jac_evals << " (" << s.jacobian << ")";
+      if (s.check_deviation >= 0)
+        std::cerr << fmt::format(
+            ", jacobian check: largest deviation {:.3g} at row {} column {}, TIME {:.6g}",
+            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time);
+      std::cerr << "\n";
     }
   }
   if (!args.output.empty()) {
@@ -700,6 +733,12 @@ int Main(int argc, char** argv) {
   run_cmd->add_option("--compat", run.compat,
                       "360: reproduce an old listing digit for digit (IBM System/360 short "
                       "hexadecimal arithmetic, CSMP's own RKS; docs/compat.md)");
+  run_cmd->add_option("--jacobian", run.jacobian,
+                      "METHOD STIFF's Jacobian: auto (default: exact, dense or sparse by size), "
+                      "dense, sparse (KLU) or dq (CVODE's difference quotients)");
+  run_cmd->add_flag("--jacobian-check", run.jacobian_check,
+                    "compare every exact Jacobian with central differences (--stats shows "
+                    "the largest disagreement)");
   run_cmd->add_flag("--stats", run.stats, "print solver statistics per run on stderr");
   run_cmd->add_flag("--dump-program", run.dump_program, "print the compiled program on stderr");
   run_cmd->add_flag("--listing", run.listing,

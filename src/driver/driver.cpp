@@ -547,6 +547,8 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   if (!plan.sampled.empty()) s.output_times = grid.times;
   s.breakpoints = Breakpoints(t0, timer.fintim, run);
   s.s360 = opt_.s360;
+  s.jacobian = opt_.jacobian;
+  s.jacobian_check = opt_.jacobian_check;
   for (sema::SymbolId st : prog_.state_slots) {
     auto rel = run.relerr.find(st);
     auto abs = run.abserr.find(st);

@@ -68,6 +68,10 @@ struct Options {
   /// `--compat 360` (docs/compat.md): IBM System/360 short hexadecimal arithmetic for the
   /// model, its FORTRAN, TIME and the integration; CSMP's own RKS step schedule.
   bool s360 = false;
+  /// --jacobian: METHOD STIFF's Newton matrix (docs/methods.md, "Jacobian").
+  solve::JacobianMode jacobian = solve::JacobianMode::kAuto;
+  /// --jacobian-check: the exact Jacobian compared with central differences (Stats).
+  bool jacobian_check = false;
 };
 
 /// Under --compat 360: an error (located at the run's END card) for each run whose method

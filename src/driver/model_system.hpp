@@ -8,6 +8,7 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -163,6 +164,44 @@ class ModelSystem final : public solve::OdeSystem {
     accept_hook_ = std::move(hook);
   }
 
+  /// METHOD STIFF's exact Jacobian: the pattern from DYNAMIC's data flow (once per system).
+  const solve::JacobianPattern* Pattern(std::string& why) override {
+    if (!pattern_done_) {
+      pattern_done_ = true;
+      eval::RateDependence dep = eval::AnalyseRates(p_);
+      unavailable_ = dep.unavailable;
+      pattern_.rows.assign(size(), {});
+      for (size_t i = 0; i < dep.states.size(); ++i)
+        for (int32_t j : dep.states[i])
+          pattern_.rows[static_cast<size_t>(j)].push_back(static_cast<int32_t>(i));
+      pattern_.dq = std::move(dep.opaque);
+    }
+    why = unavailable_;
+    return unavailable_.empty() ? &pattern_ : nullptr;
+  }
+
+  /// J v for `lanes` seed directions: DYNAMIC at (t, y) as a trial evaluation, with its
+  /// tangents (eval::ExecuteTangent).
+  bool Tangents(double t, const double* y, size_t lanes, const double* seeds,
+                double* out) override {
+    const size_t n = p_.state_slots.size();
+    dot_.assign(p_.slot_count * lanes, 0.0);
+    for (size_t j = 0; j < n; ++j) {
+      const size_t at = static_cast<size_t>(p_.state_slots[j]) * lanes;
+      for (size_t k = 0; k < lanes; ++k) dot_[at + k] = seeds[j * lanes + k];
+      slots_[p_.state_slots[j]] = y[j];
+    }
+    slots_[p_.time_slot] = t;
+    if (rt_ != nullptr) rt_->trial = true;
+    eval::ExecuteTangent(p_.dynamic, slots_, rt_, dot_.data(), lanes);
+    if (rt_ != nullptr) rt_->trial = false;
+    for (size_t i = 0; i < p_.rate_slots.size(); ++i) {
+      const size_t at = static_cast<size_t>(p_.rate_slots[i]) * lanes;
+      for (size_t k = 0; k < lanes; ++k) out[i * lanes + k] = dot_[at + k];
+    }
+    return rt_ == nullptr || rt_->fault.kind == eval::RuntimeFault::Kind::kNone;
+  }
+
   void SetInterval(double /*t_lo*/, double t_hi) override {
     slots_[p_.interval_end_slot] = t_hi;
     if (rt_ != nullptr) rt_->interval_end = t_hi;
@@ -237,6 +276,10 @@ class ModelSystem final : public solve::OdeSystem {
   double fail_time_ = 0;
   std::vector<double> fail_state_;
   std::function<void(double, const double*)> accept_hook_;
+  bool pattern_done_ = false;
+  solve::JacobianPattern pattern_;
+  std::string unavailable_;
+  std::vector<double> dot_;  ///< the tangents, slot_count * lanes
   double accepted_before_ = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -84,6 +84,18 @@ double InterpolateQuadratic(const TableRuntime& t, double x) {
   return l0 * t.y[k] + l1 * t.y[k + 1] + l2 * t.y[k + 2];
 }
 
+double InterpolationSlope(const TableRuntime& t, double x, bool quadratic) {
+  if (!(x > t.x.front()) || !(x < t.x.back())) return 0.0;
+  const size_t i = Interval(t.x, x);
+  if (!quadratic || t.x.size() < 3) return (t.y[i + 1] - t.y[i]) / (t.x[i + 1] - t.x[i]);
+  const size_t k = i == 0 ? 0 : i - 1;  // the parabola InterpolateQuadratic uses
+  const double x0 = t.x[k], x1 = t.x[k + 1], x2 = t.x[k + 2];
+  const double d0 = ((x - x1) + (x - x2)) / ((x0 - x1) * (x0 - x2));
+  const double d1 = ((x - x0) + (x - x2)) / ((x1 - x0) * (x1 - x2));
+  const double d2 = ((x - x0) + (x - x1)) / ((x2 - x0) * (x2 - x1));
+  return d0 * t.y[k] + d1 * t.y[k + 1] + d2 * t.y[k + 2];
+}
+
 const char* OpcodeName(Opcode op) {
   switch (op) {
 #define CSMP_OP(name, operands) \

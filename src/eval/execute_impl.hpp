@@ -1004,14 +1004,19 @@ inline size_t Run(const Block& block, size_t pc, double* slots, Runtime* rt) {
 
 /// Runs a block with procedural jumps. `arrive(pc)` is called each time execution
 /// reaches pc; it returns false to stop there. A procedural block that jumps back
-/// more than kJumpLimit times is left at its end with its flag set to NaN.
-template <class A, typename Arrive>
-void RunJumps(const Block& block, double* s, Runtime* rt, Arrive arrive) {
+/// more than kJumpLimit times is left at its end with its flag set to NaN. `before(pc)`
+/// is called before each instruction runs (the tangents of ExecuteTangent).
+struct NothingBefore {
+  void operator()(size_t) const {}
+};
+template <class A, typename Arrive, typename Before = NothingBefore>
+void RunJumps(const Block& block, double* s, Runtime* rt, Arrive arrive, Before before = {}) {
   long back = 0;
   const size_t n = block.code.size();
   size_t pc = 0;
   while (pc < n) {
     const Instr& in = block.code[pc];
+    before(pc);
     size_t next = pc + 1;
     bool jump = true;
     switch (in.op) {

@@ -250,6 +250,35 @@ double InterpolateQuadratic(const TableRuntime& t, double x);
 /// discontinuous and keep their mode locked between events (docs/methods.md §5).
 bool IsKinkBlock(Opcode op);
 
+/// AFGEN / NLFGEN: the slope of the interpolant used at x (0 outside the range and at
+/// its ends, where the end value is held): the derivative of the piece taken there.
+double InterpolationSlope(const TableRuntime& t, double x, bool quadratic);
+
+/// How DYNAMIC's rates depend on the states, from the program's data flow (every path of
+/// procedural code and implicit loops taken): the sparsity pattern of METHOD STIFF's
+/// Jacobian and the columns that cannot be differentiated (docs/methods.md, "Jacobian").
+struct RateDependence {
+  /// Per rate (Program::rate_slots order): the states (indices into state_slots) whose
+  /// value may reach it, increasing.
+  std::vector<std::vector<int32_t>> states;
+  /// Per state: 1 when it reaches a rate through a block whose derivative is not formed
+  /// (DELAY, ZHOLD, DERIV, HSTRSS, GAUSS, RNDGEN on state inputs; an implicit loop):
+  /// its Jacobian column is formed by difference quotients.
+  std::vector<uint8_t> opaque;
+  /// Non-empty: no exact Jacobian at all, and why (a FORTRAN FUNCTION in DYNAMIC may keep
+  /// COMMON values between calls, so even the pattern is not known).
+  std::string unavailable;
+};
+RateDependence AnalyseRates(const Program& program);
+
+/// Forward-mode differentiation: runs `block` over `slots` exactly as Execute does and,
+/// alongside, `lanes` tangents in `dot` (slot_count * lanes values, dot[slot * lanes + k]),
+/// each instruction's tangent taken from its operands before it executes: the derivative
+/// of the branch each switch takes at this point (the locked mode under an adaptive
+/// method). The caller seeds the tangents (the states') and zeroes the rest; blocks whose
+/// derivative is not formed (RateDependence::opaque) give 0.
+void ExecuteTangent(const Block& block, double* slots, Runtime* rt, double* dot, size_t lanes);
+
 /// Compiles a checked model. Never fails: sema has rejected what cannot run.
 Program Compile(const sema::Model& model);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
 
 #include <memory>
@@ -13,6 +14,8 @@
 #include "solve/solver.hpp"
 
 namespace csmp::solve {
+
+class JacobianBuilder;
 
 /// Passed as SUNDIALS user_data: the model plus what a callback has to report back.
 struct CallbackData {
@@ -28,6 +31,12 @@ struct CallbackData {
   /// The solver controls each step's error to this fraction of ABSERR + RELERR*|Y|
   /// (RKS: kRksToleranceScale, docs/methods.md §1); 1 for the multistep methods.
   double tolerance_scale = 1.0;
+  // --- METHOD STIFF's exact Jacobian (JacCallback)
+  JacobianBuilder* jacobian = nullptr;  ///< null: CVODE's difference quotients
+  void* cvode_mem = nullptr;                   ///< for the error weights and the step
+  long jac_rhs_evals = 0;    ///< model evaluations of its difference-quotient columns
+  bool jacobian_check = false;  ///< Settings::jacobian_check
+  Stats check;                  ///< its largest disagreement (check_* fields)
 };
 
 /// RKS's Dormand-Prince pair controls its error to this fraction of CSMP's bound, so
@@ -39,6 +48,8 @@ constexpr double kRksToleranceScale = 0.05;
 int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
 int RootCallback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data);
 int EwtCallback(N_Vector y, N_Vector ewt, void* user_data);
+int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
+                N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
 int StepDoneCallback(sunrealtype t, N_Vector y, void* user_data);
 void ErrorCallback(int code, const char* module, const char* function, char* msg, void* data);
 

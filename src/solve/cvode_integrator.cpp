@@ -1,15 +1,21 @@
 // Takes: Settings (METHOD MILNE or STIFF, DELMIN/DELMAX/DELT, per-state RELERR/ABSERR).
 // Gives: an AdaptiveBackend on CVODE: Adams-Moulton with fixed-point iteration for
-// MILNE, BDF with Newton and a dense difference-quotient Jacobian for STIFF.
+// MILNE, BDF with Newton for STIFF, its Jacobian exact from the model (dense, or sparse
+// with the KLU solver) or CVODE's dense difference quotients (Settings::jacobian).
 #include <cvode/cvode.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
+
+#include <fmt/format.h>
 
 #include <cstdlib>
 
 #include "solve/adaptive_backend.hpp"
+#include "solve/jacobian.hpp"
 #include "solve/sundials_handles.hpp"
 
 namespace csmp::solve {
@@ -39,10 +45,15 @@ class CvodeBackend final : public AdaptiveBackend {
     return flag >= 0;
   }
   struct Counters {
-    long steps = 0, rhs = 0, lin_rhs = 0, err_fails = 0, conv_fails = 0;
+    long steps = 0, rhs = 0, lin_rhs = 0, jac_rhs = 0, err_fails = 0, conv_fails = 0, jac = 0;
   };
   Counters Read();
   bool InitRoots();
+  bool SetupNewton(SUNContext ctx, N_Vector y0);
+  /// The exact Jacobian's builder for `cb`'s model under `s`, or null (and why).
+  std::unique_ptr<JacobianBuilder> ChooseJacobian(const Settings& s, CallbackData& cb,
+                                                  bool& sparse, std::string& why);
+  void BindJacobian();
 
   const Settings* s_;  ///< the run's (Rebind: the next run's)
   CallbackData* cb_;
@@ -50,6 +61,9 @@ class CvodeBackend final : public AdaptiveBackend {
   int flag_ = 0;
   Counters base_;
   std::vector<int> roots_found_;
+  std::unique_ptr<JacobianBuilder> jac_;  ///< null: CVODE's difference quotients
+  bool sparse_ = false;
+  std::string jacobian_;  ///< Stats::jacobian
   // Destroyed in reverse order: the CVODE memory before the solvers it uses.
   sundials::Matrix a_;
   sundials::LinearSolver ls_;
@@ -69,13 +83,7 @@ bool CvodeBackend::Setup(SUNContext ctx, N_Vector y0) {
   if (!Ok(CVodeInit(m, RhsCallback, s_->t0, y0))) return false;
   if (!Ok(CVodeSetUserData(m, cb_)) || !Ok(CVodeWFtolerances(m, EwtCallback))) return false;
   if (stiff_) {
-    const auto n = static_cast<sunindextype>(cb_->n);
-    a_.reset(SUNDenseMatrix(n, n, ctx));
-    ls_.reset(SUNLinSol_Dense(y0, a_.get(), ctx));
-    nls_.reset(SUNNonlinSol_Newton(y0, ctx));
-    if (!a_ || !ls_ || !nls_) return false;
-    // No Jacobian function: CVODE's dense difference-quotient approximation.
-    if (!Ok(CVodeSetLinearSolver(m, ls_.get(), a_.get()))) return false;
+    if (!SetupNewton(ctx, y0)) return false;
   } else {
     nls_.reset(SUNNonlinSol_FixedPoint(y0, 0, ctx));
     if (!nls_) return false;
@@ -88,6 +96,54 @@ bool CvodeBackend::Setup(SUNContext ctx, N_Vector y0) {
   if (s_->delt > 0 && !Ok(CVodeSetInitStep(m, s_->delt))) return false;
   roots_found_.assign(cb_->system->root_count(), 0);
   return InitRoots();
+}
+
+std::unique_ptr<JacobianBuilder> CvodeBackend::ChooseJacobian(const Settings& s,
+                                                              CallbackData& cb, bool& sparse,
+                                                              std::string& why) {
+  sparse = false;
+  if (s.jacobian == JacobianMode::kDq) {
+    why = "--jacobian dq";
+    return nullptr;
+  }
+  const JacobianPattern* pattern = cb.system->Pattern(why);
+  if (pattern == nullptr) return nullptr;
+  auto jb = std::make_unique<JacobianBuilder>(*pattern, cb.n);
+  sparse = s.jacobian == JacobianMode::kSparse ||
+           (s.jacobian == JacobianMode::kAuto && cb.n >= kSparseMinStates &&
+            jb->density() <= kSparseMaxDensity);
+  return jb;
+}
+
+// Newton's linear systems: the exact Jacobian in a dense matrix (dense LU) or a sparse
+// one (KLU), or without a Jacobian function CVODE's dense difference quotients.
+bool CvodeBackend::SetupNewton(SUNContext ctx, N_Vector y0) {
+  void* m = mem_.get();
+  const auto n = static_cast<sunindextype>(cb_->n);
+  std::string why;
+  jac_ = ChooseJacobian(*s_, *cb_, sparse_, why);
+  if (jac_ && sparse_) {
+    a_.reset(SUNSparseMatrix(n, n, static_cast<sunindextype>(jac_->nonzeros()), CSC_MAT, ctx));
+    if (a_) ls_.reset(SUNLinSol_KLU(y0, a_.get(), ctx));
+  } else {
+    a_.reset(SUNDenseMatrix(n, n, ctx));
+    if (a_) ls_.reset(SUNLinSol_Dense(y0, a_.get(), ctx));
+  }
+  nls_.reset(SUNNonlinSol_Newton(y0, ctx));
+  if (!a_ || !ls_ || !nls_) return false;
+  if (!Ok(CVodeSetLinearSolver(m, ls_.get(), a_.get()))) return false;
+  if (jac_ && !Ok(CVodeSetJacFn(m, JacCallback))) return false;
+  jacobian_ = jac_ ? fmt::format("exact, {}, {}", sparse_ ? "sparse (KLU)" : "dense",
+                                 jac_->Describe())
+                   : "difference quotients (CVODE, dense): " + why;
+  BindJacobian();
+  return true;
+}
+
+void CvodeBackend::BindJacobian() {
+  cb_->jacobian = jac_.get();
+  cb_->cvode_mem = mem_.get();
+  cb_->jacobian_check = s_->jacobian_check && jac_ != nullptr;
 }
 
 // Root functions and their directions; CVodeRootInit resets the directions to "both".
@@ -113,6 +169,22 @@ bool CvodeBackend::Rebind(const Settings& s, CallbackData& cb) {
   if (!Ok(CVodeSetMaxStep(m, s_->delmax > 0 ? s_->delmax : 0.0))) return false;
   if (!Ok(CVodeSetInitStep(m, s_->delt > 0 ? s_->delt : 0.0))) return false;
   roots_found_.assign(cb_->system->root_count(), 0);
+  if (stiff_) {
+    // The same Jacobian (kind and pattern) or a fresh setup: another deck's model may
+    // have as many states.
+    bool sparse = false;
+    std::string why;
+    std::unique_ptr<JacobianBuilder> jb = ChooseJacobian(s, cb, sparse, why);
+    if ((jb == nullptr) != (jac_ == nullptr) || sparse != sparse_) return false;
+    if (jb != nullptr) {
+      std::string ignored;
+      const JacobianPattern* pattern = cb.system->Pattern(ignored);
+      if (pattern == nullptr || !jac_->Same(*pattern)) return false;
+    } else {
+      jacobian_ = "difference quotients (CVODE, dense): " + why;
+    }
+    BindJacobian();
+  }
   return true;
 }
 
@@ -157,7 +229,11 @@ CvodeBackend::Counters CvodeBackend::Read() {
   CVodeGetNumRhsEvals(m, &c.rhs);
   CVodeGetNumErrTestFails(m, &c.err_fails);
   CVodeGetNumNonlinSolvConvFails(m, &c.conv_fails);
-  if (stiff_) CVodeGetNumLinRhsEvals(m, &c.lin_rhs);
+  if (stiff_) {
+    CVodeGetNumLinRhsEvals(m, &c.lin_rhs);
+    CVodeGetNumJacEvals(m, &c.jac);
+    c.jac_rhs = cb_->jac_rhs_evals;
+  }
   return c;
 }
 
@@ -166,7 +242,16 @@ CvodeBackend::Counters CvodeBackend::Read() {
 void CvodeBackend::HarvestStats(Stats& stats) {
   const Counters c = Read();
   stats.steps += c.steps - base_.steps;
-  stats.rhs_evals += (c.rhs - base_.rhs) + (c.lin_rhs - base_.lin_rhs);
+  stats.rhs_evals +=
+      (c.rhs - base_.rhs) + (c.lin_rhs - base_.lin_rhs) + (c.jac_rhs - base_.jac_rhs);
+  stats.jac_evals += c.jac - base_.jac;
+  if (stiff_) stats.jacobian = jacobian_;
+  if (cb_->check.check_deviation > stats.check_deviation) {
+    stats.check_deviation = cb_->check.check_deviation;
+    stats.check_row = cb_->check.check_row;
+    stats.check_column = cb_->check.check_column;
+    stats.check_time = cb_->check.check_time;
+  }
   stats.failed_steps += (c.err_fails - base_.err_fails) + (c.conv_fails - base_.conv_fails);
   base_ = c;
 }

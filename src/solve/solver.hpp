@@ -8,12 +8,23 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace csmp::solve {
+
+/// Where d(ydot)/dy may be nonzero, for an exact Jacobian (METHOD STIFF, docs/methods.md).
+struct JacobianPattern {
+  /// Per column j (state j): the rows i (rates) whose d(ydot_i)/dy_j may be nonzero,
+  /// increasing.
+  std::vector<std::vector<int32_t>> rows;
+  /// Per column: 1 when it is formed by difference quotients (its state reaches a rate
+  /// through a block that is not differentiated).
+  std::vector<uint8_t> dq;
+};
 
 /// The model as the solver sees it (implemented by the driver on the compiled program).
 class OdeSystem {
@@ -51,13 +62,26 @@ class OdeSystem {
   /// DERIV, ...) update their memory here. The output times inside a step are
   /// sampled before the step is accepted (they see the memory of the step's start).
   virtual void AcceptStep(double /*t*/, const double* /*y*/) {}
+  /// The exact Jacobian's pattern; null when the model's derivative cannot be formed
+  /// (then `why` says why, and the solver uses difference quotients).
+  virtual const JacobianPattern* Pattern(std::string& why) {
+    why = "the model does not give its derivative";
+    return nullptr;
+  }
+  /// Directional derivatives at (t, y), an evaluation like Derivatives: for `lanes`
+  /// directions v_k (seeds[j * lanes + k] = v_k[j]), out[i * lanes + k] = (J v_k)_i.
+  /// False when the evaluation failed.
+  virtual bool Tangents(double /*t*/, const double* /*y*/, size_t /*lanes*/,
+                        const double* /*seeds*/, double* /*out*/) {
+    return false;
+  }
 };
 
 enum class Method {
   kRks,    ///< variable-step explicit Runge-Kutta (CSMP's default) -> ARKODE ERK, order 4
   kRksdp,  ///< same in double precision (CSMP's RKSDP) -> ARKODE ERK, order 4
   kMilne,  ///< variable-step predictor-corrector -> CVODE Adams-Moulton, fixed-point iteration
-  kStiff,  ///< -> CVODE BDF, Newton with a dense difference-quotient Jacobian
+  kStiff,  ///< -> CVODE BDF, Newton with an exact Jacobian (Settings::jacobian)
   kRksfx,  ///< fixed-step classical RK4
   kRect,   ///< fixed-step rectangular (Euler)
   kTrapz,  ///< fixed-step trapezoidal (Heun)
@@ -65,6 +89,15 @@ enum class Method {
   kAdams,  ///< fixed-step second-order Adams-Bashforth
 };
 bool IsFixedStep(Method m);
+
+/// METHOD STIFF's Newton matrix (`--jacobian`, docs/methods.md): kAuto chooses dense or
+/// sparse by the model's size and density (kSparseMinStates, kSparseMaxDensity); kDq is
+/// CVODE's own dense difference quotients.
+enum class JacobianMode { kAuto, kDq, kDense, kSparse };
+/// kAuto takes the sparse (KLU) Jacobian from this many states on ...
+constexpr size_t kSparseMinStates = 64;
+/// ... when at most this fraction of its entries may be nonzero (measured: docs/performance.md).
+constexpr double kSparseMaxDensity = 0.1;
 
 struct Settings {
   Method method = Method::kRks;
@@ -84,6 +117,10 @@ struct Settings {
   /// per step, Simpson's rule as the error check) and the fixed-step methods use CSMP's
   /// update formulas. MILNE, STIFF and RKSDP are not available (Integrate fails).
   bool s360 = false;
+  JacobianMode jacobian = JacobianMode::kAuto;
+  /// `--jacobian-check`: at every Jacobian evaluation also central difference quotients,
+  /// the largest disagreement kept in Stats (a diagnostic; its evaluations are not counted).
+  bool jacobian_check = false;
 };
 
 /// Called at each output time with the state there; return false to stop.
@@ -100,6 +137,13 @@ struct Stats {
   long failed_steps = 0;
   long restarts = 0;  ///< at breakpoints and switching events
   long events = 0;    ///< switching events (roots of switching functions)
+  long jac_evals = 0;  ///< Jacobian evaluations (METHOD STIFF)
+  /// METHOD STIFF: the Jacobian used, e.g. "exact, sparse (KLU), 3 sweeps of 3 columns".
+  std::string jacobian;
+  /// --jacobian-check: the largest |exact - central| / scale over all evaluations, and where.
+  double check_deviation = -1;
+  int check_row = -1, check_column = -1;
+  double check_time = 0;
 };
 
 struct Result {

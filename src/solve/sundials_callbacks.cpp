@@ -1,12 +1,16 @@
 // Takes: SUNDIALS callback arguments and the CallbackData passed as user_data.
 // Gives: the model's derivatives and roots, CSMP's per-state error weights, and the
 // solver's error messages recorded instead of printed.
+#include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <cmath>
 
 #include "solve/adaptive_backend.hpp"
 #include "solve/evaluation.hpp"
+#include "solve/jacobian.hpp"
 
 namespace csmp::solve {
 
@@ -55,6 +59,46 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
                   "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
     }
     wd[i] = 1.0 / bound;
+  }
+  return 0;
+}
+
+// METHOD STIFF's exact Jacobian into CVODE's matrix: dense column by column, or the
+// compressed sparse columns of the KLU solver's matrix (the same structure every time).
+int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
+                N_Vector tmp1, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+  CallbackData& cb = Data(user_data);
+  if (cb.rhs_failed) return -1;
+  JacobianBuilder& jb = *cb.jacobian;
+  const double* yd = N_VGetArrayPointer_Serial(y);
+  if (!AllFinite(yd, cb.n)) return Fail(cb, t, "a state variable is NaN or infinite");
+  sunrealtype h = 0;
+  if (CVodeGetErrWeights(cb.cvode_mem, tmp1) < 0 || CVodeGetCurrentStep(cb.cvode_mem, &h) < 0)
+    return -1;
+  const double* ewt = N_VGetArrayPointer_Serial(tmp1);
+  if (!jb.Evaluate(*cb.system, t, yd, N_VGetArrayPointer_Serial(fy), ewt, h, cb.jac_rhs_evals))
+    return Fail(cb, t, "the model's derivatives could not be evaluated");
+  if (cb.jacobian_check && !jb.Check(*cb.system, t, yd, ewt, cb.check))
+    return Fail(cb, t, "the model's derivatives could not be evaluated");
+  const std::vector<int64_t>& start = jb.column_start();
+  const std::vector<int64_t>& rows = jb.row_index();
+  const std::vector<double>& v = jb.values();
+  if (SUNMatGetID(jac) == SUNMATRIX_SPARSE) {
+    sunindextype* ptr = SUNSparseMatrix_IndexPointers(jac);
+    sunindextype* idx = SUNSparseMatrix_IndexValues(jac);
+    sunrealtype* data = SUNSparseMatrix_Data(jac);
+    for (size_t j = 0; j <= cb.n; ++j) ptr[j] = static_cast<sunindextype>(start[j]);
+    for (size_t p = 0; p < rows.size(); ++p) {
+      idx[p] = static_cast<sunindextype>(rows[p]);
+      data[p] = v[p];
+    }
+    return 0;
+  }
+  SUNMatZero(jac);
+  for (size_t j = 0; j < cb.n; ++j) {
+    sunrealtype* col = SUNDenseMatrix_Column(jac, static_cast<sunindextype>(j));
+    for (int64_t p = start[j]; p < start[j + 1]; ++p)
+      col[rows[static_cast<size_t>(p)]] = v[static_cast<size_t>(p)];
   }
   return 0;
 }
