@@ -149,7 +149,11 @@ bool AdaptiveRun::Setup() {
                                         relerr_.size(), abserr_.size(), n));
     return false;
   }
-  cb_ = CallbackData{&system_, n, relerr_.data(), abserr_.data(), false, 0, {}, {}};
+  cb_ = CallbackData{};
+  cb_.system = &system_;
+  cb_.n = n;
+  cb_.relerr = relerr_.data();
+  cb_.abserr = abserr_.data();
   // The runs of a sweep on one thread reuse one SUNDIALS memory per method and size:
   // the next run rebinds it and ReInits it (Restart) instead of creating it afresh.
   Reused& r = ThisThreadsSolver();

@@ -65,6 +65,9 @@ class JacobianBuilder {
   std::vector<double> seeds_, out_, work_, fwork_, inc_;
 };
 
+/// --jacobian-check compares models up to this size (it holds two n x n matrices).
+constexpr size_t kJacobianCheckMaxStates = 2000;
+
 /// Lanes of one directional-derivative sweep: more colours take several sweeps.
 constexpr size_t kJacobianLanes = 16;
 

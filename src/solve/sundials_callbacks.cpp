@@ -78,7 +78,8 @@ int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* use
   const double* ewt = N_VGetArrayPointer_Serial(tmp1);
   if (!jb.Evaluate(*cb.system, t, yd, N_VGetArrayPointer_Serial(fy), ewt, h, cb.jac_rhs_evals))
     return Fail(cb, t, "the model's derivatives could not be evaluated");
-  if (cb.jacobian_check && !jb.Check(*cb.system, t, yd, ewt, cb.check))
+  if (cb.jacobian_check && cb.n <= kJacobianCheckMaxStates &&
+      !jb.Check(*cb.system, t, yd, ewt, cb.check))
     return Fail(cb, t, "the model's derivatives could not be evaluated");
   const std::vector<int64_t>& start = jb.column_start();
   const std::vector<int64_t>& rows = jb.row_index();

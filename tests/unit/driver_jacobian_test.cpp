@@ -29,8 +29,8 @@ class JacobianTest : public ::testing::Test {
     ast::Deck deck = parse::ParseText(sources_, "deck.csmp", text, diag_);
     ASSERT_FALSE(diag_.has_errors());
     model_ = sema::Analyze(deck, diag_, {});
-    ASSERT_TRUE(model_.has_value());
-    ASSERT_FALSE(diag_.has_errors());
+    ASSERT_TRUE(model_.has_value()) << Diagnostics();
+    ASSERT_FALSE(diag_.has_errors()) << Diagnostics();
     prog_ = eval::Compile(*model_);
     slots_ = prog_.initial_slots;
     const sema::RunSpec& run = model_->runs.at(0);
@@ -43,6 +43,12 @@ class JacobianTest : public ::testing::Test {
     rt_.memory.assign(prog_.memory_count, {});
     eval::Execute(prog_.initial, slots_.data(), &rt_);
     system_.emplace(prog_, slots_.data(), &rt_);
+  }
+
+  std::string Diagnostics() const {
+    std::string out;
+    for (const Diagnostic& d : diag_.diagnostics()) out += Render(d, sources_);
+    return out;
   }
 
   /// The index of state NAME among the program's states.
@@ -235,8 +241,10 @@ STOP
 // Smooth functions and a procedural block against central differences.
 TEST_F(JacobianTest, SmoothFunctionsAgreeWithCentralDifferences) {
   Load(R"(PARAM P=2.5
-   R1 = SQRT(X*X + 1.0)*EXP(-Y) + ALOG(2.0 + SIN(X)) + ATAN(X*Y) + X**P
-   R2 = Y**3 - COS(X)*TANH(Y) + ATAN2(X, Y + 3.0) + SINH(0.1*Y) + ALOG10(X + 5.0)
+   R1 = SQRT(X*X + 1.0)*EXP(-Y) + ALOG(2.0 + SIN(X)) + ATAN(X*Y)
+   R3 = ABS(X)**P + COSH(X)*TAN(0.3*Y)
+   R2 = Y**3 - COS(X)*TANH(Y) + ATAN2(X, Y + 3.0) + SINH(0.1*Y)
+   R4 = ALOG10(X + 5.0) + (X + 3.0)**Y
 PROCEDURE Q = BRANCH(X, Y)
    IF (X .GT. 0.0) GO TO 10
    Q = X*Y
@@ -244,8 +252,8 @@ PROCEDURE Q = BRANCH(X, Y)
 10 Q = X + Y*Y
 20 CONTINUE
 ENDPRO
-   X = INTGRL(1.2, R1 + Q)
-   Y = INTGRL(0.4, R2 - Q)
+   X = INTGRL(1.2, R1 + Q + R3)
+   Y = INTGRL(0.4, R2 - Q + R4)
 TIMER FINTIM=1.0, PRDEL=1.0
 METHOD STIFF
 END
@@ -264,7 +272,7 @@ STOP
 // marked for difference quotients, the others stay exact.
 TEST_F(JacobianTest, MemoryBlocksAndImplicitLoopsMarkTheirColumns) {
   Load(R"(   D = DELAY(10, 0.5, A)
-   W = IMPL(1.0, 1.0E-8, FW)
+   W = IMPL(1.0, 1.0E-14, FW)
    FW = 0.5*(W + B/W)
    A = INTGRL(1.0, -A + D)
    B = INTGRL(2.0, -W)
