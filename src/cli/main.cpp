@@ -568,8 +568,10 @@ int Run(const CommonArgs& common, const RunArgs& args) {
         std::cerr << ", jacobian evaluations " << s.jac_evals << " (" << s.jacobian << ")";
       if (s.check_deviation >= 0)
         std::cerr << fmt::format(
-            ", jacobian check: largest deviation {:.3g} at row {} column {}, TIME {:.6g}",
-            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time);
+            ", jacobian check: largest deviation {:.3g} at row {} column {}, TIME {:.6g} "
+            "({} entries at a kink skipped)",
+            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time,
+            s.check_skipped);
       std::cerr << "\n";
     }
   }

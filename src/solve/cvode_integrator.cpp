@@ -22,6 +22,10 @@ namespace csmp::solve {
 
 namespace {
 
+/// Steps between evaluations of an exact Jacobian (CVODE's default is 51, for its own
+/// difference quotients, which cost n evaluations of the rates each).
+constexpr long kExactJacobianSteps = 20;
+
 class CvodeBackend final : public AdaptiveBackend {
  public:
   CvodeBackend(const Settings& s, CallbackData& cb) : s_(&s), cb_(&cb) {}
@@ -46,6 +50,7 @@ class CvodeBackend final : public AdaptiveBackend {
   }
   struct Counters {
     long steps = 0, rhs = 0, lin_rhs = 0, jac_rhs = 0, err_fails = 0, conv_fails = 0, jac = 0;
+    long check_skipped = 0;
   };
   Counters Read();
   bool InitRoots();
@@ -133,6 +138,10 @@ bool CvodeBackend::SetupNewton(SUNContext ctx, N_Vector y0) {
   if (!a_ || !ls_ || !nls_) return false;
   if (!Ok(CVodeSetLinearSolver(m, ls_.get(), a_.get()))) return false;
   if (jac_ && !Ok(CVodeSetJacFn(m, JacCallback))) return false;
+  // An exact Jacobian costs no evaluation of the model's rates: it is formed afresh at
+  // every periodic setup of the Newton matrix (CVODE's 20 steps) instead of every 51
+  // steps, so that Newton converges in fewer iterations (docs/methods.md §8, measured).
+  if (jac_ && !Ok(CVodeSetJacEvalFrequency(m, kExactJacobianSteps))) return false;
   jacobian_ = jac_ ? fmt::format("exact, {}, {}", sparse_ ? "sparse (KLU)" : "dense",
                                  jac_->Describe())
                    : "difference quotients (CVODE, dense): " + why;
@@ -193,6 +202,11 @@ bool CvodeBackend::Restart(double t, N_Vector y, double t_stop) {
   // Also at the first start: SwitchModes may have set states at t0.
   if (!Ok(CVodeReInit(m, t, y)) || !InitRoots()) return false;
   base_ = Read();
+  // The linear solver's counters (its difference-quotient evaluations, the Jacobian
+  // evaluations) restart at zero only at the first step after CVodeReInit (the linear
+  // solver's initialisation), so their reading now belongs to the run before.
+  base_.lin_rhs = 0;
+  base_.jac = 0;
   return Ok(CVodeSetStopTime(m, t_stop));
 }
 
@@ -233,6 +247,7 @@ CvodeBackend::Counters CvodeBackend::Read() {
     CVodeGetNumLinRhsEvals(m, &c.lin_rhs);
     CVodeGetNumJacEvals(m, &c.jac);
     c.jac_rhs = cb_->jac_rhs_evals;
+    c.check_skipped = cb_->check.check_skipped;
   }
   return c;
 }
@@ -252,6 +267,7 @@ void CvodeBackend::HarvestStats(Stats& stats) {
     stats.check_column = cb_->check.check_column;
     stats.check_time = cb_->check.check_time;
   }
+  stats.check_skipped += cb_->check.check_skipped - base_.check_skipped;
   stats.failed_steps += (c.err_fails - base_.err_fails) + (c.conv_fails - base_.conv_fails);
   base_ = c;
 }

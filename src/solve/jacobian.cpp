@@ -10,6 +10,8 @@
 
 namespace csmp::solve {
 
+using Dense = std::vector<std::vector<double>>;  // [row][column]
+
 JacobianBuilder::JacobianBuilder(const JacobianPattern& pattern, size_t n)
     : n_(n), pattern_(pattern) {
   pattern_.rows.resize(n);
@@ -171,24 +173,41 @@ bool JacobianBuilder::Perturb(const std::vector<size_t>& cols, OdeSystem& system
   return true;
 }
 
+// Central differences are a reference only where the model is smooth across the
+// stencil: an entry whose forward and backward quotients disagree (a switch or a kink
+// between y - h and y + h, an infinite slope) or whose central quotient changes with the
+// increment beyond roundoff (a kink in the slope, as V*ABS(V) at 0, where the central
+// quotient is off by O(h)) is skipped and counted.
 bool JacobianBuilder::Check(OdeSystem& system, double t, const double* y, const double* ewt,
                             Stats& stats) {
   (void)ewt;
   const double step = std::cbrt(DBL_EPSILON);
-  std::vector<double> plus(n_), minus(n_), yw(y, y + n_);
-  std::vector<std::vector<double>> central(n_, std::vector<double>(n_, 0.0));  // [row][col]
+  std::vector<double> base(n_), plus(n_), minus(n_), yw(y, y + n_);
+  if (!system.Derivatives(t, y, base.data())) return false;
+  Dense central(n_, std::vector<double>(n_, 0.0)), split(n_, std::vector<double>(n_, 0.0));
+  Dense change(n_, std::vector<double>(n_, 0.0));
   for (size_t j = 0; j < n_; ++j) {
-    const double inc = step * std::fmax(std::fabs(y[j]), 1.0);
-    yw[j] = y[j] + inc;
-    const double up = yw[j] - y[j];
-    if (!system.Derivatives(t, yw.data(), plus.data())) return false;
-    yw[j] = y[j] - inc;
-    const double down = y[j] - yw[j];
-    if (!system.Derivatives(t, yw.data(), minus.data())) return false;
-    yw[j] = y[j];
-    for (size_t i = 0; i < n_; ++i) central[i][j] = (plus[i] - minus[i]) / (up + down);
+    for (int pass = 0; pass < 2; ++pass) {
+      const double inc = (pass == 0 ? step : step / 4) * std::fmax(std::fabs(y[j]), 1.0);
+      yw[j] = y[j] + inc;
+      const double up = yw[j] - y[j];
+      if (!system.Derivatives(t, yw.data(), plus.data())) return false;
+      yw[j] = y[j] - inc;
+      const double down = y[j] - yw[j];
+      if (!system.Derivatives(t, yw.data(), minus.data())) return false;
+      yw[j] = y[j];
+      for (size_t i = 0; i < n_; ++i) {
+        const double c = (plus[i] - minus[i]) / (up + down);
+        if (pass == 0) {
+          central[i][j] = c;
+          split[i][j] = std::fabs((plus[i] - base[i]) / up - (base[i] - minus[i]) / down);
+        } else {
+          change[i][j] = std::fabs(c - central[i][j]);
+        }
+      }
+    }
   }
-  std::vector<std::vector<double>> exact(n_, std::vector<double>(n_, 0.0));
+  Dense exact(n_, std::vector<double>(n_, 0.0));
   for (size_t j = 0; j < n_; ++j)
     for (int64_t p = start_[j]; p < start_[j + 1]; ++p)
       exact[static_cast<size_t>(rows_[static_cast<size_t>(p)])][j] =
@@ -200,6 +219,13 @@ bool JacobianBuilder::Check(OdeSystem& system, double t, const double* y, const 
       const double e = exact[i][j], c = central[i][j];
       const double scale = std::fmax(std::fmax(std::fabs(e), std::fabs(c)),
                                      std::fmax(1e-6 * row, 1e-300));
+      // The quotients' own scale: a huge exact slope must not excuse a split stencil.
+      const double fd_scale = std::fmax(std::fmax(std::fabs(c), 0.5 * split[i][j]),
+                                        std::fmax(1e-6 * row, 1e-300));
+      if (split[i][j] > 1e-2 * fd_scale || change[i][j] > 1e-5 * fd_scale) {
+        ++stats.check_skipped;
+        continue;
+      }
       const double dev = std::fabs(e - c) / scale;
       if (dev > stats.check_deviation) {
         stats.check_deviation = dev;

@@ -143,6 +143,7 @@ struct Stats {
   /// --jacobian-check: the largest |exact - central| / scale over all evaluations, and where.
   double check_deviation = -1;
   int check_row = -1, check_column = -1;
+  long check_skipped = 0;  ///< entries at a kink or switch, where central differences mean nothing
   double check_time = 0;
 };
 

@@ -53,7 +53,7 @@ TEST(CliJacobian, VanDerPolExactAgreesWithDifferenceQuotients) {
   Outcome dq = RunCsmp("run models/vanderpol.csmp --format csv --stats --jacobian dq");
   ASSERT_EQ(exact.exit_code, 0) << exact.err;
   ASSERT_EQ(dq.exit_code, 0) << dq.err;
-  EXPECT_NE(exact.err.find("(exact, dense, 3 nonzeros of 2x2"), std::string::npos) << exact.err;
+  EXPECT_NE(exact.err.find("(exact, dense, 4 nonzeros of 2x2"), std::string::npos) << exact.err;
   EXPECT_NE(dq.err.find("(difference quotients (CVODE, dense): --jacobian dq)"),
             std::string::npos)
       << dq.err;
@@ -104,22 +104,24 @@ TEST(CliJacobian, ChainSparseAndDenseGiveOneSolution) {
   }
 }
 
-// Every golden deck whose runs integrate, run as METHOD STIFF: at every Jacobian
-// evaluation the exact Jacobian agrees with central difference quotients.
-TEST(CliJacobian, GoldenDecksAgreeWithCentralDifferences) {
-  const std::filesystem::path dir = std::filesystem::path(CSMP_SOURCE_DIR) / "tests/golden";
+// Every golden deck, example model and thesis deck whose runs integrate, run as METHOD
+// STIFF: at every Jacobian evaluation the exact Jacobian agrees with central difference
+// quotients (where the model is smooth across their stencil).
+TEST(CliJacobian, DecksAgreeWithCentralDifferences) {
   int checked = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".csmp") continue;
-    const std::string name = entry.path().filename().string();
-    Outcome o = RunCsmp("run 'tests/golden/" + name +
-                        "' --method stiff --jacobian-check --stats -o /dev/null");
-    for (double dev : StatField(o.err, "largest deviation")) {
-      EXPECT_LT(dev, 1e-4) << name << "\n" << o.err;
-      ++checked;
+  for (const char* folder : {"tests/golden", "models", "models/thesis"}) {
+    const std::filesystem::path dir = std::filesystem::path(CSMP_SOURCE_DIR) / folder;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().extension() != ".csmp") continue;
+      const std::string deck = std::string(folder) + "/" + entry.path().filename().string();
+      Outcome o = RunCsmp("run '" + deck + "' --method stiff --jacobian-check --stats -o /dev/null");
+      for (double dev : StatField(o.err, "largest deviation")) {
+        EXPECT_LT(dev, 1e-4) << deck << "\n" << o.err;
+        ++checked;
+      }
     }
   }
-  EXPECT_GT(checked, 40);
+  EXPECT_GT(checked, 100);
 }
 
 // A FORTRAN FUNCTION in DYNAMIC: CVODE's difference quotients for the whole model.
