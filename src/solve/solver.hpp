@@ -97,7 +97,7 @@ enum class JacobianMode { kAuto, kDq, kDense, kSparse };
 /// kAuto takes the sparse (KLU) Jacobian from this many states on ...
 constexpr size_t kSparseMinStates = 64;
 /// ... when at most this fraction of its entries may be nonzero (measured: docs/performance.md).
-constexpr double kSparseMaxDensity = 0.1;
+constexpr double kSparseMaxDensity = 0.25;
 
 struct Settings {
   Method method = Method::kRks;
