@@ -570,8 +570,7 @@ int Run(const CommonArgs& common, const RunArgs& args) {
         std::cerr << fmt::format(
             ", jacobian check: largest deviation {:.3g} at row {} column {}, TIME {:.6g} "
             "({} entries at a kink skipped)",
-            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time,
-            s.check_skipped);
+            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time, s.check_skipped);
       std::cerr << "\n";
     }
   }

@@ -62,9 +62,9 @@ Effect EffectOf(const Instr& in) {
     case Opcode::kSinh:
     case Opcode::kCosh:
     case Opcode::kTanh:
-    case Opcode::kPowI:   // the integer exponent has derivative 0
-    case Opcode::kSign:   // |a|, signed by b
-    case Opcode::kRamp:   // TIME - p
+    case Opcode::kPowI:  // the integer exponent has derivative 0
+    case Opcode::kSign:  // |a|, signed by b
+    case Opcode::kRamp:  // TIME - p
     case Opcode::kAfgen:
     case Opcode::kNlfgen:
       e.flow = Flow::kSmooth;
@@ -149,9 +149,9 @@ Effect EffectOf(const Instr& in) {
     case Opcode::kRst:     // 0 or 1
       e.flow = Flow::kConstant;
       return e;
-    case Opcode::kDelay:  // (n, p, x)
-    case Opcode::kGauss:  // (seed, mean, sigma)
-    case Opcode::kHstrss: // (ic, p1, p2, x)
+    case Opcode::kDelay:   // (n, p, x)
+    case Opcode::kGauss:   // (seed, mean, sigma)
+    case Opcode::kHstrss:  // (ic, p1, p2, x)
       e.flow = Flow::kOpaque;
       Range(e.reads, in.a, in.op == Opcode::kHstrss ? 4 : 3);
       return e;

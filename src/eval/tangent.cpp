@@ -128,16 +128,16 @@ void Tangents::Switch(const Instr& in) {
       return Lin(in.dst, 1.0, in.a + 2, -1.0, mode == 0 ? in.a : in.a + 1);
     }
     case Opcode::kFcnsw:
-      return Lin(in.dst, 1.0, in.a + 1 + static_cast<int32_t>(std::clamp<int64_t>(
-                                             ModeUsed(in, s_, rt_), 0, 2)));
+      return Lin(in.dst, 1.0,
+                 in.a + 1 + static_cast<int32_t>(std::clamp<int64_t>(ModeUsed(in, s_, rt_), 0, 2)));
     case Opcode::kInsw:
       return Lin(in.dst, 1.0, ModeUsed(in, s_, rt_) == 0 ? in.a + 1 : in.a + 2);
     case Opcode::kQntzr: {
       // k*p, k the level (piecewise constant in x); no quantization for p = 0.
       if (a == 0) return Lin(in.dst, 1.0, in.b);
       const bool locked = Switchable(in, rt_) && QntzrLockable(in, s_);
-      const double k = locked ? static_cast<double>(ModeUsed(in, s_, rt_))
-                              : std::ceil(s_[in.b] / a - 0.5);
+      const double k =
+          locked ? static_cast<double>(ModeUsed(in, s_, rt_)) : std::ceil(s_[in.b] / a - 0.5);
       return Lin(in.dst, k, in.a);
     }
     case Opcode::kRamp: {
@@ -147,8 +147,7 @@ void Tangents::Switch(const Instr& in) {
     }
     case Opcode::kSine: {
       const double t = s_[in.b];
-      const bool on =
-          Switchable(in, rt_) ? ModeUsed(in, s_, rt_) != 0 : SwitchedOn(t, a, s_[in.c]);
+      const bool on = Switchable(in, rt_) ? ModeUsed(in, s_, rt_) != 0 : SwitchedOn(t, a, s_[in.c]);
       if (!on) return Zero(in.dst);
       // sin(p2 (t - p1) + p3): cos(.) (p2' (t - p1) + p2 (t' - p1') + p3')
       const double p2 = s_[in.a + 1], c = std::cos(p2 * (t - a) + s_[in.a + 2]);
@@ -158,8 +157,8 @@ void Tangents::Switch(const Instr& in) {
       return Store(in.dst);
     }
     case Opcode::kModint: {
-      const bool integrate = Switchable(in, rt_) ? (ModeUsed(in, s_, rt_) & 1) != 0
-                                                 : s_[in.a + 1] > 0;
+      const bool integrate =
+          Switchable(in, rt_) ? (ModeUsed(in, s_, rt_) & 1) != 0 : s_[in.a + 1] > 0;
       if (!integrate) return Zero(in.dst);
       return Lin(in.dst, 1.0, in.a + 3);
     }
@@ -317,8 +316,7 @@ void Tangents::Step(const Instr& in) {
 void ExecuteTangent(const Block& block, double* slots, Runtime* rt, double* dot, size_t lanes) {
   Tangents t(slots, rt, dot, lanes);
   RunJumps<IeeeArith>(
-      block, slots, rt, [](size_t) { return true; },
-      [&](size_t pc) { t.Step(block.code[pc]); });
+      block, slots, rt, [](size_t) { return true; }, [&](size_t pc) { t.Step(block.code[pc]); });
 }
 
 }  // namespace csmp::eval

@@ -33,10 +33,10 @@ struct CallbackData {
   double tolerance_scale = 1.0;
   // --- METHOD STIFF's exact Jacobian (JacCallback)
   JacobianBuilder* jacobian = nullptr;  ///< null: CVODE's difference quotients
-  void* cvode_mem = nullptr;                   ///< for the error weights and the step
-  long jac_rhs_evals = 0;    ///< model evaluations of its difference-quotient columns
-  bool jacobian_check = false;  ///< Settings::jacobian_check
-  Stats check;                  ///< its largest disagreement (check_* fields)
+  void* cvode_mem = nullptr;            ///< for the error weights and the step
+  long jac_rhs_evals = 0;               ///< model evaluations of its difference-quotient columns
+  bool jacobian_check = false;          ///< Settings::jacobian_check
+  Stats check;                          ///< its largest disagreement (check_* fields)
 };
 
 /// RKS's Dormand-Prince pair controls its error to this fraction of CSMP's bound, so

@@ -3,14 +3,13 @@
 // MILNE, BDF with Newton for STIFF, its Jacobian exact from the model (dense, or sparse
 // with the KLU solver) or CVODE's dense difference quotients (Settings::jacobian).
 #include <cvode/cvode.h>
+#include <fmt/format.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunnonlinsol/sunnonlinsol_newton.h>
-
-#include <fmt/format.h>
 
 #include <cstdlib>
 
@@ -56,8 +55,8 @@ class CvodeBackend final : public AdaptiveBackend {
   bool InitRoots();
   bool SetupNewton(SUNContext ctx, N_Vector y0);
   /// The exact Jacobian's builder for `cb`'s model under `s`, or null (and why).
-  std::unique_ptr<JacobianBuilder> ChooseJacobian(const Settings& s, CallbackData& cb,
-                                                  bool& sparse, std::string& why);
+  std::unique_ptr<JacobianBuilder> ChooseJacobian(const Settings& s, CallbackData& cb, bool& sparse,
+                                                  std::string& why);
   void BindJacobian();
 
   const Settings* s_;  ///< the run's (Rebind: the next run's)
@@ -103,9 +102,8 @@ bool CvodeBackend::Setup(SUNContext ctx, N_Vector y0) {
   return InitRoots();
 }
 
-std::unique_ptr<JacobianBuilder> CvodeBackend::ChooseJacobian(const Settings& s,
-                                                              CallbackData& cb, bool& sparse,
-                                                              std::string& why) {
+std::unique_ptr<JacobianBuilder> CvodeBackend::ChooseJacobian(const Settings& s, CallbackData& cb,
+                                                              bool& sparse, std::string& why) {
   sparse = false;
   if (s.jacobian == JacobianMode::kDq) {
     why = "--jacobian dq";
@@ -142,9 +140,9 @@ bool CvodeBackend::SetupNewton(SUNContext ctx, N_Vector y0) {
   // every periodic setup of the Newton matrix (CVODE's 20 steps) instead of every 51
   // steps, so that Newton converges in fewer iterations (docs/methods.md §8, measured).
   if (jac_ && !Ok(CVodeSetJacEvalFrequency(m, kExactJacobianSteps))) return false;
-  jacobian_ = jac_ ? fmt::format("exact, {}, {}", sparse_ ? "sparse (KLU)" : "dense",
-                                 jac_->Describe())
-                   : "difference quotients (CVODE, dense): " + why;
+  jacobian_ =
+      jac_ ? fmt::format("exact, {}, {}", sparse_ ? "sparse (KLU)" : "dense", jac_->Describe())
+           : "difference quotients (CVODE, dense): " + why;
   BindJacobian();
   return true;
 }

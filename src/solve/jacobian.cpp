@@ -39,8 +39,8 @@ double JacobianBuilder::density() const {
 
 std::string JacobianBuilder::Describe() const {
   const auto sweeps = (static_cast<size_t>(exact_colours_) + kJacobianLanes - 1) / kJacobianLanes;
-  std::string s = fmt::format("{} nonzeros of {}x{}, {} colours ({} tangent sweeps)",
-                              rows_.size(), n_, n_, exact_colours_, sweeps);
+  std::string s = fmt::format("{} nonzeros of {}x{}, {} colours ({} tangent sweeps)", rows_.size(),
+                              n_, n_, exact_colours_, sweeps);
   if (dq_columns_ != 0)
     s += fmt::format(", {} columns by difference quotients ({} evaluations)", dq_columns_,
                      dq_colours_);
@@ -217,11 +217,11 @@ bool JacobianBuilder::Check(OdeSystem& system, double t, const double* y, const 
     for (size_t j = 0; j < n_; ++j) row = std::fmax(row, std::fabs(central[i][j]));
     for (size_t j = 0; j < n_; ++j) {
       const double e = exact[i][j], c = central[i][j];
-      const double scale = std::fmax(std::fmax(std::fabs(e), std::fabs(c)),
-                                     std::fmax(1e-6 * row, 1e-300));
+      const double scale =
+          std::fmax(std::fmax(std::fabs(e), std::fabs(c)), std::fmax(1e-6 * row, 1e-300));
       // The quotients' own scale: a huge exact slope must not excuse a split stencil.
-      const double fd_scale = std::fmax(std::fmax(std::fabs(c), 0.5 * split[i][j]),
-                                        std::fmax(1e-6 * row, 1e-300));
+      const double fd_scale =
+          std::fmax(std::fmax(std::fabs(c), 0.5 * split[i][j]), std::fmax(1e-6 * row, 1e-300));
       if (split[i][j] > 1e-2 * fd_scale || change[i][j] > 1e-5 * fd_scale) {
         ++stats.check_skipped;
         continue;

@@ -36,8 +36,8 @@ class JacobianBuilder {
   /// The values at (t, y), with fy = ydot there; ewt (CSMP's error weights) and h size the
   /// difference-quotient increments. rhs_evals counts the model evaluations of those.
   /// False when an evaluation failed.
-  bool Evaluate(OdeSystem& system, double t, const double* y, const double* fy,
-                const double* ewt, double h, long& rhs_evals);
+  bool Evaluate(OdeSystem& system, double t, const double* y, const double* fy, const double* ewt,
+                double h, long& rhs_evals);
 
   /// --jacobian-check: the values just evaluated against central difference quotients
   /// of every column: the largest |J - C| / max(|J|, |C|, 1e-6 * the row's largest |C|,
@@ -49,8 +49,8 @@ class JacobianBuilder {
   /// Colours the columns with flag `dq` so that two columns of one colour share no row.
   std::vector<int32_t> Colour(uint8_t dq, int32_t& count) const;
   bool ExactColumns(OdeSystem& system, double t, const double* y);
-  bool DqColumns(OdeSystem& system, double t, const double* y, const double* fy,
-                 const double* ewt, double h, long& rhs_evals);
+  bool DqColumns(OdeSystem& system, double t, const double* y, const double* fy, const double* ewt,
+                 double h, long& rhs_evals);
   /// Forward difference quotients of the columns `cols` (sharing no row) in one evaluation.
   bool Perturb(const std::vector<size_t>& cols, OdeSystem& system, double t, const double* y,
                const double* fy, const double* ewt, double h, long& rhs_evals);

@@ -135,8 +135,8 @@ struct Stats {
   long steps = 0;
   long rhs_evals = 0;
   long failed_steps = 0;
-  long restarts = 0;  ///< at breakpoints and switching events
-  long events = 0;    ///< switching events (roots of switching functions)
+  long restarts = 0;   ///< at breakpoints and switching events
+  long events = 0;     ///< switching events (roots of switching functions)
   long jac_evals = 0;  ///< Jacobian evaluations (METHOD STIFF)
   /// METHOD STIFF: the Jacobian used, e.g. "exact, sparse (KLU), 3 sweeps of 3 columns".
   std::string jacobian;

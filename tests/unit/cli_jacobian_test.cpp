@@ -54,8 +54,7 @@ TEST(CliJacobian, VanDerPolExactAgreesWithDifferenceQuotients) {
   ASSERT_EQ(exact.exit_code, 0) << exact.err;
   ASSERT_EQ(dq.exit_code, 0) << dq.err;
   EXPECT_NE(exact.err.find("(exact, dense, 4 nonzeros of 2x2"), std::string::npos) << exact.err;
-  EXPECT_NE(dq.err.find("(difference quotients (CVODE, dense): --jacobian dq)"),
-            std::string::npos)
+  EXPECT_NE(dq.err.find("(difference quotients (CVODE, dense): --jacobian dq)"), std::string::npos)
       << dq.err;
   const std::vector<double> a = CsvNumbers(exact.out), b = CsvNumbers(dq.out);
   ASSERT_EQ(a.size(), b.size());
@@ -85,8 +84,8 @@ TEST(CliJacobian, ChainSparseAndDenseGiveOneSolution) {
   Outcome sparse = RunCsmp("run '" + path + "' --format csv --stats --relerr 1e-7 --abserr 1e-10");
   Outcome dense = RunCsmp("run '" + path +
                           "' --format csv --stats --relerr 1e-7 --abserr 1e-10 --jacobian dense");
-  Outcome dq = RunCsmp("run '" + path +
-                       "' --format csv --stats --relerr 1e-7 --abserr 1e-10 --jacobian dq");
+  Outcome dq =
+      RunCsmp("run '" + path + "' --format csv --stats --relerr 1e-7 --abserr 1e-10 --jacobian dq");
   ASSERT_EQ(sparse.exit_code, 0) << sparse.err;
   ASSERT_EQ(dense.exit_code, 0) << dense.err;
   ASSERT_EQ(dq.exit_code, 0) << dq.err;
@@ -114,7 +113,8 @@ TEST(CliJacobian, DecksAgreeWithCentralDifferences) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".csmp") continue;
       const std::string deck = std::string(folder) + "/" + entry.path().filename().string();
-      Outcome o = RunCsmp("run '" + deck + "' --method stiff --jacobian-check --stats -o /dev/null");
+      Outcome o =
+          RunCsmp("run '" + deck + "' --method stiff --jacobian-check --stats -o /dev/null");
       for (double dev : StatField(o.err, "largest deviation")) {
         EXPECT_LT(dev, 1e-4) << deck << "\n" << o.err;
         ++checked;

@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/diagnostics.hpp"
@@ -122,8 +122,8 @@ TEST_F(JacobianTest, VanDerPolMatchesTheHandDerivedJacobian) {
   Load(kVanDerPol);
   const size_t x = State("X1"), v = State("X2");
   const double mu = 1000.0;
-  for (auto [px, py] : std::vector<std::pair<double, double>>{
-           {2.0, 0.0}, {1.5, -0.7}, {-0.3, 12.0}, {0.0, 1e-3}}) {
+  for (auto [px, py] :
+       std::vector<std::pair<double, double>>{{2.0, 0.0}, {1.5, -0.7}, {-0.3, 12.0}, {0.0, 1e-3}}) {
     std::vector<double> y(2);
     y[x] = px;
     y[v] = py;
