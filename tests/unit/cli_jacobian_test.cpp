@@ -68,19 +68,43 @@ TEST(CliJacobian, VanDerPolExactAgreesWithDifferenceQuotients) {
   EXPECT_GT(StatField(exact.err, "jacobian evaluations").at(0), 0);
 }
 
-// A stiff chain: auto takes the sparse (KLU) matrix; dense and sparse give one solution.
-TEST(CliJacobian, ChainSparseAndDenseGiveOneSolution) {
+/// A stiff chain of 80 cells (bench/gen_stiff_chain.py's model); `extra` is added to R40.
+std::string ChainDeck(const std::string& extra) {
   std::string deck = "CONSTANT D=1.0E4, R=1.0\n   R1 = D*(1.0 - 2.0*C1 + C2) - R*C1**3\n";
   const int n = 80;
   for (int i = 2; i < n; ++i)
     deck += "   R" + std::to_string(i) + " = D*(C" + std::to_string(i - 1) + " - 2.0*C" +
             std::to_string(i) + " + C" + std::to_string(i + 1) + ") - R*C" + std::to_string(i) +
-            "**3\n";
+            "**3" + (i == 40 ? extra : "") + "\n";
   deck += "   R80 = D*(C79 - C80) - R*C80**3\n";
   for (int i = 1; i <= n; ++i)
     deck += "   C" + std::to_string(i) + " = INTGRL(0.0, R" + std::to_string(i) + ")\n";
   deck += "TIMER FINTIM=0.5, PRDEL=0.1\nMETHOD STIFF\nPRINT C1, C40, C80\nEND\nSTOP\n";
-  const std::string path = testing::WriteTempDeck("jacobian_chain.csmp", deck);
+  return deck;
+}
+
+// A DELAY of C10 feeding cell 40: C10's column by difference quotients inside the sparse
+// exact matrix, the same solution as CVODE's difference quotients throughout.
+TEST(CliJacobian, MemoryBlockColumnsAreDifferenceQuotientsInTheSparseMatrix) {
+  const std::string path =
+      testing::WriteTempDeck("jacobian_delay.csmp", ChainDeck(" + 5.0*DELAY(20, 0.01, C10)"));
+  const std::string common = "run '" + path + "' --format csv --stats --relerr 1e-7 --abserr 1e-10";
+  Outcome mixed = RunCsmp(common);
+  Outcome dq = RunCsmp(common + " --jacobian dq");
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.err;
+  ASSERT_EQ(dq.exit_code, 0) << dq.err;
+  EXPECT_NE(mixed.err.find("exact, sparse (KLU), 239 nonzeros of 80x80, 3 colours (1 tangent "
+                           "sweeps), 1 columns by difference quotients"),
+            std::string::npos)
+      << mixed.err;
+  const std::vector<double> a = CsvNumbers(mixed.out), b = CsvNumbers(dq.out);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-5 + 1e-5 * std::fabs(b[i]));
+}
+
+// A stiff chain: auto takes the sparse (KLU) matrix; dense and sparse give one solution.
+TEST(CliJacobian, ChainSparseAndDenseGiveOneSolution) {
+  const std::string path = testing::WriteTempDeck("jacobian_chain.csmp", ChainDeck(""));
   Outcome sparse = RunCsmp("run '" + path + "' --format csv --stats --relerr 1e-7 --abserr 1e-10");
   Outcome dense = RunCsmp("run '" + path +
                           "' --format csv --stats --relerr 1e-7 --abserr 1e-10 --jacobian dense");
