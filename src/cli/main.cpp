@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -315,7 +316,15 @@ int Run(const CommonArgs& common, const RunArgs& args) {
       const solve::Stats& s = result.stats[i];
       std::cerr << "run " << result.indices[i] << ": steps " << s.steps << ", rhs evaluations "
                 << s.rhs_evals << ", failed steps " << s.failed_steps << ", restarts " << s.restarts
-                << ", switching events " << s.events << "\n";
+                << ", switching events " << s.events;
+      if (!s.jacobian.empty())
+        std::cerr << ", jacobian evaluations " << s.jac_evals << " (" << s.jacobian << ")";
+      if (s.check_deviation >= 0)
+        std::cerr << fmt::format(
+            ", jacobian check: largest deviation {:.3g} at row {} column {}, TIME {:.6g} "
+            "({} entries at a kink skipped)",
+            s.check_deviation, s.check_row + 1, s.check_column + 1, s.check_time, s.check_skipped);
+      std::cerr << "\n";
     }
   }
   if (!args.output.empty()) {
@@ -478,6 +487,12 @@ int Main(int argc, char** argv) {
   run_cmd->add_option("--compat", run.compat,
                       "360: reproduce an old listing digit for digit (IBM System/360 short "
                       "hexadecimal arithmetic, CSMP's own RKS; docs/compat.md)");
+  run_cmd->add_option("--jacobian", run.jacobian,
+                      "METHOD STIFF's Jacobian: auto (default: exact, dense or sparse by size), "
+                      "dense, sparse (KLU) or dq (CVODE's difference quotients)");
+  run_cmd->add_flag("--jacobian-check", run.jacobian_check,
+                    "compare every exact Jacobian with central differences (--stats shows "
+                    "the largest disagreement)");
   run_cmd->add_flag("--stats", run.stats, "print solver statistics per run on stderr");
   run_cmd->add_flag("--dump-program", run.dump_program, "print the compiled program on stderr");
   run_cmd->add_flag("--listing", run.listing,

@@ -185,6 +185,29 @@ bool CheckOptions(const RunArgs& args, driver::Options& options, std::vector<Set
       ok = false;
     }
   }
+  if (!args.jacobian.empty()) {
+    static const std::vector<std::pair<std::string, solve::JacobianMode>> kModes = {
+        {"auto", solve::JacobianMode::kAuto},
+        {"dense", solve::JacobianMode::kDense},
+        {"sparse", solve::JacobianMode::kSparse},
+        {"dq", solve::JacobianMode::kDq}};
+    auto it = std::find_if(kModes.begin(), kModes.end(),
+                           [&](const auto& m) { return m.first == args.jacobian; });
+    if (it != kModes.end()) {
+      options.jacobian = it->second;
+    } else {
+      Diagnostic& d = diag.Error(
+          {}, fmt::format("unknown --jacobian '{}' (auto, dense, sparse or dq: METHOD STIFF's "
+                          "Jacobian, docs/methods.md)",
+                          args.jacobian));
+      std::string near = ClosestName(Upper(args.jacobian), {"AUTO", "DENSE", "SPARSE", "DQ"});
+      std::transform(near.begin(), near.end(), near.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (!near.empty()) DiagnosticSink::AddNote(d, {}, fmt::format("did you mean '{}'?", near));
+      ok = false;
+    }
+  }
+  options.jacobian_check = args.jacobian_check;
   if (args.listing && args.format != "table") {
     diag.Error({},
                fmt::format("--listing goes with the printed table, not --format {}", args.format));

@@ -35,6 +35,8 @@ struct RunArgs {
   std::string method;
   std::string relerr, abserr;  ///< as given: read like a RELERR/ABSERR card's value
   std::string compat;          ///< --compat 360
+  std::string jacobian;        ///< --jacobian auto|dense|sparse|dq
+  bool jacobian_check = false;
   bool stats = false;
   bool dump_program = false;
   bool listing = false;

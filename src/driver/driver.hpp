@@ -72,6 +72,10 @@ struct Options {
   /// Set from another thread to stop the job: the run in progress ends after its
   /// current step (RunEnd kFailed, "interrupted") and no further run starts.
   const std::atomic<bool>* stop = nullptr;
+  /// --jacobian: METHOD STIFF's Newton matrix (docs/methods.md, "Jacobian").
+  solve::JacobianMode jacobian = solve::JacobianMode::kAuto;
+  /// --jacobian-check: the exact Jacobian compared with central differences (Stats).
+  bool jacobian_check = false;
 };
 
 /// Under --compat 360: an error (located at the run's END card) for each run whose method
