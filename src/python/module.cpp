@@ -293,7 +293,7 @@ py::object Load(const py::module_& m, std::string text, std::string name, bool a
 
 struct RunKeywords {
   py::object set, method, relerr, abserr, compat, jobs, sweep, zip, samples, seed, dist, design,
-      runs, shard;
+      runs, shard, jacobian;
   bool stats = false, summary_only = false, check = true;
 };
 
@@ -305,6 +305,7 @@ cli::RunArgs ToArgs(const RunKeywords& k) {
   a.relerr = OptionalText(k.relerr, "relerr");
   a.abserr = OptionalText(k.abserr, "abserr");
   a.compat = OptionalText(k.compat, "compat");
+  a.jacobian = OptionalText(k.jacobian, "jacobian");
   a.stats = k.stats;
   a.sweep.sweeps = Axes(k.sweep, "sweep");
   a.sweep.zips = Axes(k.zip, "zip");
@@ -402,9 +403,10 @@ settings do not affect each other, and one Deck may be run from several threads.
           [](const Deck& d, py::object set, py::object method, py::object relerr, py::object abserr,
              py::object compat, py::object jobs, py::object sweep, py::object zip,
              py::object samples, py::object seed, py::object dist, py::object design,
-             py::object runs, py::object shard, bool stats, bool summary_only, bool check) {
-            RunKeywords k{set, method,  relerr, abserr, compat, jobs, sweep,
-                          zip, samples, seed,   dist,   design, runs, shard};
+             py::object runs, py::object shard, py::object jacobian, bool stats,
+             bool summary_only, bool check) {
+            RunKeywords k{set,     method, relerr, abserr, compat, jobs,  sweep, zip,
+                          samples, seed,   dist,   design, runs,   shard, jacobian};
             k.stats = stats;
             k.summary_only = summary_only;
             k.check = check;
@@ -416,7 +418,8 @@ settings do not affect each other, and one Deck may be run from several threads.
           py::arg("sweep") = py::none(), py::arg("zip") = py::none(),
           py::arg("samples") = py::none(), py::arg("seed") = py::none(),
           py::arg("dist") = py::none(), py::arg("design") = py::none(),
-          py::arg("runs") = py::none(), py::arg("shard") = py::none(), py::arg("stats") = false,
+          py::arg("runs") = py::none(), py::arg("shard") = py::none(),
+          py::arg("jacobian") = py::none(), py::arg("stats") = false,
           py::arg("summary_only") = false, py::arg("check") = true, kRunDoc)
       .def("__repr__", [](const Deck& d) {
         return "<csmp.Deck '" + d.loaded().name + "': " + std::to_string(d.model().runs.size()) +

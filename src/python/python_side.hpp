@@ -13,6 +13,7 @@ with the same messages (a bad one raises UsageError before anything runs):
   method   --method: RKS RKSDP MILNE STIFF RKSFX RECT TRAPZ SIMP ADAMS
   relerr, abserr   --relerr / --abserr for every state
   compat   --compat 360 (IBM System/360 arithmetic)
+  jacobian --jacobian auto|dense|sparse|dq: METHOD STIFF's Jacobian (default auto: exact)
   jobs     --jobs N: runs executed at once (default: every core)
   sweep    {name: [v1, v2, ...]} or {name: "LO:HI:N[:log]"}: --sweep (every combination)
   zip      as sweep, the lists paired value by value: --zip

@@ -25,6 +25,13 @@ def test_decay_is_exponential(method):
     np.testing.assert_allclose(run["Y"], 2.0 * np.exp(-0.5 * run.time), rtol=1e-7, atol=1e-10)
 
 
+@pytest.mark.parametrize("jacobian", ["auto", "dense", "sparse", "dq"])
+def test_stiff_decay_with_every_jacobian(jacobian):
+    deck = csmp.loads(DECAY, name="decay.csmp")
+    run = deck.run(method="STIFF", jacobian=jacobian, relerr=1e-10, abserr=1e-12, stats=True).runs[0]
+    np.testing.assert_allclose(run["Y"], 2.0 * np.exp(-0.5 * run.time), rtol=1e-7, atol=1e-10)
+
+
 def test_set_changes_the_rate_and_the_timer():
     deck = csmp.loads(DECAY, name="decay.csmp")
     run = deck.run(set={"K": 2, "FINTIM": 1.0, "Y0": "3.0"}, relerr=1e-10, abserr=1e-12).runs[0]

@@ -67,6 +67,7 @@ def test_unreadable_deck_is_an_os_error(tmp_path):
     ({"samples": 3}, ["--samples", "3"]),
     ({"seed": 1}, ["--seed", "1"]),
     ({"compat": "370"}, ["--compat", "370"]),
+    ({"jacobian": "sparce"}, ["--jacobian", "sparce"]),
     ({"runs": "0"}, ["--runs", "0"]),
 ])
 def test_bad_keywords_raise_usage_error_like_the_cli(kwargs, option, tmp_path):
