@@ -403,9 +403,9 @@ settings do not affect each other, and one Deck may be run from several threads.
           [](const Deck& d, py::object set, py::object method, py::object relerr, py::object abserr,
              py::object compat, py::object jobs, py::object sweep, py::object zip,
              py::object samples, py::object seed, py::object dist, py::object design,
-             py::object runs, py::object shard, py::object jacobian, bool stats,
-             bool summary_only, bool check) {
-            RunKeywords k{set,     method, relerr, abserr, compat, jobs,  sweep, zip,
+             py::object runs, py::object shard, py::object jacobian, bool stats, bool summary_only,
+             bool check) {
+            RunKeywords k{set,     method, relerr, abserr, compat, jobs,  sweep,   zip,
                           samples, seed,   dist,   design, runs,   shard, jacobian};
             k.stats = stats;
             k.summary_only = summary_only;
