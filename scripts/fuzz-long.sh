@@ -19,7 +19,10 @@ dir=${CSMP_BUILD_DIR:-build}-fuzz
 # Leak checking needs ptrace, which some containers forbid: as test.sh, only where it works.
 leaks=0
 if lsan_works; then leaks=1; fi
-export ASAN_OPTIONS="detect_leaks=${leaks}:abort_on_error=0:strict_string_checks=1"
+# A smaller quarantine (ASan's default is 256 MiB): freeing memory recycles the quarantine
+# in one go, and with a corpus of a few hundred MiB that pause alone passed the 1 s limit on
+# a loaded machine (inputs that run in 0.1 s reported as timeouts). The limit is for the input.
+export ASAN_OPTIONS="detect_leaks=${leaks}:abort_on_error=0:strict_string_checks=1:quarantine_size_mb=32"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cxx=$(compiler_arg "$dir" clang++-14) || exit 1
 cmake -S "$root" -B "$dir" -G Ninja "$cxx" \
