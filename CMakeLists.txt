@@ -56,8 +56,12 @@ if(_csmp_sundials_tree_ok)
                PATHS "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials" NO_DEFAULT_PATH)
   set(CSMP_SUNDIALS_BUILD "-O2 static build of Debian's source (${CSMP_SUNDIALS_DIR})")
 else()
-  if(SUNDIALS_DIR AND NOT EXISTS "${SUNDIALS_DIR}/SUNDIALSConfig.cmake")
-    unset(SUNDIALS_DIR CACHE)  # the optimised build was removed since the last configure
+  # The cached path may still name the optimised tree: it was removed since the last
+  # configure, or it is unusable now (built before KLU was enabled).
+  string(FIND "${SUNDIALS_DIR}" "${CSMP_SUNDIALS_DIR}" _csmp_cached_tree)
+  if(SUNDIALS_DIR AND (NOT EXISTS "${SUNDIALS_DIR}/SUNDIALSConfig.cmake" OR
+                       (CSMP_SUNDIALS_DIR AND _csmp_cached_tree EQUAL 0)))
+    unset(SUNDIALS_DIR CACHE)
   endif()
   find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ${_csmp_sundials_components})
   set(CSMP_SUNDIALS_BUILD "Debian libsundials-dev (unoptimised; scripts/build-sundials.sh)")
