@@ -10,12 +10,15 @@
 
 namespace csmp::solve {
 
-inline bool AllFinite(const double* v, size_t n) {
+/// The index of the first NaN or infinite entry of v, or -1 when all are finite.
+inline int FirstNonFinite(const double* v, size_t n) {
   for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
   }
-  return true;
+  return -1;
 }
+
+inline bool AllFinite(const double* v, size_t n) { return FirstNonFinite(v, n) < 0; }
 
 /// dy/dt at (t, y) into ydot. Returns nullptr on success, else why it failed.
 inline const char* EvaluateDerivatives(OdeSystem& system, double t, const double* y, double* ydot,

@@ -282,14 +282,11 @@ Result FixedRun::Run() {
     }
     ++result_.stats.steps;
     system_.AfterStep(t_next, y_.data());
-    if (!AllFinite(y_.data(), y_.size())) {
+    if (const int bad = FirstNonFinite(y_.data(), y_.size()); bad >= 0) {
       result_.message =
           fmt::format("at TIME = {:.10g}: a state variable is NaN or infinite", t_next);
-      for (size_t i = 0; i < y_.size() && result_.bad_state < 0; ++i)
-        if (!std::isfinite(y_[i])) {
-          result_.bad_state = static_cast<int>(i);
-          result_.bad_value = y_[i];
-        }
+      result_.bad_state = bad;
+      result_.bad_value = y_[static_cast<size_t>(bad)];
       return Finish(Result::Status::kFailed, t_next);
     }
     int root = -1;

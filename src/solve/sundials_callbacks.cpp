@@ -38,14 +38,9 @@ int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   const double* yv = N_VGetArrayPointer_Serial(y);
   const char* why = EvaluateDerivatives(*cb.system, t, yv, N_VGetArrayPointer_Serial(ydot), cb.n);
   if (why == nullptr) return 0;
-  if (!cb.rhs_failed) {  // name the state when a step's update left one without a value
-    for (size_t i = 0; i < cb.n && cb.fail_state < 0; ++i) {
-      if (!std::isfinite(yv[i])) {
-        cb.fail_state = static_cast<int>(i);
-        cb.fail_value = yv[i];
-      }
-    }
-  }
+  // Name the state when a step's update left one without a value.
+  cb.fail_state = FirstNonFinite(yv, cb.n);
+  if (cb.fail_state >= 0) cb.fail_value = yv[cb.fail_state];
   return Fail(cb, t, why);
 }
 
