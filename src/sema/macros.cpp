@@ -167,6 +167,7 @@ class Expander {
     out_.fortran = deck.fortran;
     out_.unparsed = deck.unparsed;
     out_.unparsed_names = deck.unparsed_names;
+    unparsed_ = &deck.unparsed_names;
     std::vector<const ast::Statement*> rest = Definitions(deck);
     for (const ast::Statement* st : rest) Statement(*st, nullptr);
   }
@@ -312,10 +313,12 @@ class Expander {
     }
     for (const ast::Identifier& id : h.outputs) {
       if (computed.count(id.name)) continue;
+      m.bad = true;
+      // A body card that did not parse seemed to compute it: that card has the error.
+      if (unparsed_ != nullptr && unparsed_->count(id.name) > 0) continue;
       ctx_.diag.Error(Where(id, m.loc), fmt::format("output '{}' of MACRO '{}' is not computed "
                                                     "in its body",
                                                     id.name, h.name.name));
-      m.bad = true;
     }
   }
 
@@ -363,6 +366,7 @@ class Expander {
   /// After an error in a macro call: each target = 0, so that the statements
   /// reading the targets are not reported as reading undefined names too.
   void Placeholders(const ast::Statement& st, const ast::Assignment& a) {
+    ++failures_;
     for (const ast::Target& t : a.targets) {
       ast::Statement p = st;
       ast::Assignment one;
@@ -463,6 +467,7 @@ class Expander {
     for (const std::string& n : m.internals) names[n] = fmt::format("{}.{}.{}", name, k, n);
     Substitution sub(ctx_.diag.AddExpansion(name, loc), std::move(inputs), std::move(names));
     const Frame inner{&m, frame};
+    const size_t failures = failures_;
     for (const ast::Statement* st : m.body) {
       ast::Statement copy = *st;
       sub.Statement(copy);
@@ -475,6 +480,10 @@ class Expander {
       }
       Statement(copy, &inner);
     }
+    // An error inside the body is the definition's (its nested calls are written in it):
+    // reported once, here; later calls expand to nothing, as for any bad definition, and
+    // do not repeat the work and the message at every use.
+    if (failures_ != failures) m.bad = true;
     return true;
   }
 
@@ -541,7 +550,9 @@ class Expander {
   SourceLoc call_site_;  ///< the deck's statement being expanded
   std::string called_;   ///< the first macro it calls
   size_t expanded_ = 0;
+  size_t failures_ = 0;  ///< statements replaced by placeholders after an error
   bool over_budget_ = false;
+  const std::set<std::string>* unparsed_ = nullptr;  ///< ast::Deck::unparsed_names
   std::map<std::string, MacroDef> macros_;
   std::deque<MacroDef> scratch_;  ///< deque: `open` keeps pointing at its element
 };

@@ -1482,6 +1482,15 @@ E.update({
 })
 EXIT.update({'structure_no_end': 0, 'structure_no_stop': 0, 'structure_nosort_in_terminal': 0,
              'structure_sort_without_nosort': 0})
+E.update({
+  # A body card that did not parse: no cascade ("output not computed"), and the macros
+  # that use the bad one are bad in turn (nothing expanded, nothing more said).
+  'macro_body_unparsed_nested': [(2, 10, 'error', 'expected end of statement', [])],
+  # An error in a body's nested call is the definition's: said once, at the first use.
+  'macro_nested_error_once': [(5, 8, 'error', "MACRO 'M0' takes 1 argument, not 2",
+                               [(1, 9, "'M0' is defined here"),
+                                (7, 9, "in expansion of macro 'M1' called here")])],
+})
 # -- end of diagnostics --
 
 
