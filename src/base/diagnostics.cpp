@@ -125,21 +125,43 @@ std::string Render(const Diagnostic& d, const SourceSet& sources) {
 
 namespace {
 // Edit distance where swapping two neighbouring letters is one edit (SQTR ->
-// SQRT), the commonest typing error in names.
-size_t EditDistance(const std::string& a, const std::string& b) {
+// SQRT), the commonest typing error in names; any distance past `limit` is
+// limit + 1. Three rolling rows (the swap looks two back), no allocation for
+// names of ordinary length, and a stop as soon as a whole row is past the limit:
+// an unknown word of a garbled card is compared with every keyword.
+size_t EditDistance(const std::string& a, const std::string& b, size_t limit) {
   const size_t n = a.size(), m = b.size();
-  std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1));
-  for (size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+  if ((n > m ? n - m : m - n) > limit) return limit + 1;
+  constexpr size_t kShort = 64;
+  size_t fixed[3][kShort + 1];
+  std::vector<size_t> heap;
+  size_t* rows[3] = {fixed[0], fixed[1], fixed[2]};
+  if (m > kShort) {
+    heap.resize(3 * (m + 1));
+    for (int r = 0; r < 3; ++r) rows[r] = heap.data() + r * (m + 1);
+  }
+  size_t* older = rows[0];  // row i-2
+  size_t* prev = rows[1];   // row i-1
+  size_t* cur = rows[2];
+  for (size_t j = 0; j <= m; ++j) prev[j] = j;
   for (size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    size_t row_min = i;
     for (size_t j = 1; j <= m; ++j) {
       size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      size_t d = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        d = std::min(d, older[j - 2] + 1);
+      cur[j] = d;
+      row_min = std::min(row_min, d);
     }
+    if (row_min > limit) return limit + 1;
+    size_t* t = older;
+    older = prev;
+    prev = cur;
+    cur = t;
   }
-  return d[n][m];
+  return std::min(prev[m], limit + 1);
 }
 }  // namespace
 
@@ -150,7 +172,7 @@ std::string ClosestName(const std::string& name, const std::vector<std::string>&
   size_t best_d = limit + 1;
   for (const std::string& c : candidates) {
     if (c == name) continue;
-    size_t d = EditDistance(name, c);
+    size_t d = EditDistance(name, c, best_d - 1);
     if (d < best_d) {
       best_d = d;
       best = c;

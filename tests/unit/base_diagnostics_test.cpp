@@ -189,6 +189,26 @@ TEST(ClosestName, SwappedNeighboursAreOneEdit) {
   EXPECT_EQ(ClosestName("TEMI", {"TIME"}), "");
 }
 
+TEST(ClosestName, LongNamesAreComparedInFull) {
+  // Past 64 characters the rows are on the heap; the count is the same. 90 letters allow
+  // 30 edits: 30 substitutions at the end are within it, 31 are not.
+  const std::string a(90, 'A');
+  EXPECT_EQ(ClosestName(a, {std::string(60, 'A') + std::string(30, 'B')}),
+            std::string(60, 'A') + std::string(30, 'B'));
+  EXPECT_EQ(ClosestName(a, {std::string(59, 'A') + std::string(31, 'B')}), "");
+  // A length difference alone past the limit: 90 against 59 letters is 31 deletions.
+  EXPECT_EQ(ClosestName(a, {std::string(59, 'A')}), "");
+  EXPECT_EQ(ClosestName(a, {std::string(60, 'A')}), std::string(60, 'A'));
+  // The nearer of two, whichever comes first; a swap past column 64 is still one edit.
+  std::string swapped = a;
+  swapped[70] = 'B';
+  swapped[71] = 'C';
+  std::string b = a;
+  b[70] = 'C';
+  b[71] = 'B';
+  EXPECT_EQ(ClosestName(b, {std::string(80, 'A'), swapped}), swapped);
+}
+
 TEST(ClosestName, ExactMatchIsNoSuggestionAndTiesGoToTheFirst) {
   EXPECT_EQ(ClosestName("TIME", {"TIME"}), "");
   EXPECT_EQ(ClosestName("TIME", {"TIME", "TIMX"}), "TIMX");
