@@ -34,6 +34,11 @@ struct Options {
   /// functions are then not reported again, since they are most likely to
   /// the subprograms that did not compile.
   bool subprograms_failed = false;
+  /// The most statements all macro expansions together may make (an error past it:
+  /// each use copies a body, so nested macros multiply). CSMP's decks are far below
+  /// the default; the fuzz harness lowers it so that its inputs test the expander's
+  /// logic in milliseconds rather than the front end's speed on 100000 statements.
+  size_t max_macro_statements = 100000;
 };
 
 /// Checks and sorts a parsed deck. Reports every independent error; returns

@@ -160,7 +160,8 @@ class Substitution {
 
 class Expander {
  public:
-  Expander(Context& ctx, ast::Deck& out) : ctx_(ctx), out_(out) {}
+  Expander(Context& ctx, ast::Deck& out)
+      : ctx_(ctx), out_(out), max_expanded_(ctx.options.max_macro_statements) {}
 
   void Run(const ast::Deck& deck) {
     out_.file = deck.file;
@@ -487,13 +488,13 @@ class Expander {
     return true;
   }
 
-  /// Counts the statements an expansion of m emits against kMaxExpanded. Each use of a
+  /// Counts the statements an expansion of m emits against max_expanded_. Each use of a
   /// macro copies its body, so macros that use others twice double at each level: 20
   /// levels are a million statements. Past the limit, one error at the deck's statement
   /// whose expansion crossed it; false from then on.
   bool Budget(const MacroDef& m, size_t statements, bool spend) {
     if (over_budget_) return false;
-    if (expanded_ + statements <= kMaxExpanded) {
+    if (expanded_ + statements <= max_expanded_) {
       if (spend) expanded_ += statements;
       return true;
     }
@@ -502,11 +503,10 @@ class Expander {
                     fmt::format("the macro expansions reach more than {} statements here, "
                                 "expanding MACRO '{}' (each use of a macro copies its body, so "
                                 "macros that use others several times multiply)",
-                                kMaxExpanded, called_.empty() ? m.header->name.name : called_));
+                                max_expanded_, called_.empty() ? m.header->name.name : called_));
     return false;
   }
 
-  static constexpr size_t kMaxExpanded = 100000;
 
   /// The statements one expansion of m emits (as Budget counts them): its body, and the
   /// expansion of every macro its statements call. Saturates past the limit.
@@ -517,7 +517,7 @@ class Expander {
     size_t n = m.body.size();
     for (const ast::Statement* st : m.body) {
       if (const auto* a = boost::get<ast::Assignment>(&st->body.get()))
-        n = std::min(n + CallsSize(a->value), kMaxExpanded + 1);
+        n = std::min(n + CallsSize(a->value), max_expanded_ + 1);
     }
     m.sizing = false;
     m.size = n;
@@ -527,7 +527,7 @@ class Expander {
   size_t CallsSize(const ast::Expression& e) {
     size_t n = OperandSize(e.first);
     for (const ast::Operation& o : e.rest)
-      n = std::min(n + OperandSize(o.operand), kMaxExpanded + 1);
+      n = std::min(n + OperandSize(o.operand), max_expanded_ + 1);
     return n;
   }
 
@@ -539,14 +539,15 @@ class Expander {
     if (c == nullptr) return 0;
     const ast::Call& call = c->get();
     size_t n = 0;
-    for (const ast::Expression& arg : call.args) n = std::min(n + CallsSize(arg), kMaxExpanded + 1);
+    for (const ast::Expression& arg : call.args) n = std::min(n + CallsSize(arg), max_expanded_ + 1);
     if (MacroDef* m = Find(call.function.name); m != nullptr && !m->bad)
-      n = std::min(n + ExpansionSize(*m), kMaxExpanded + 1);
+      n = std::min(n + ExpansionSize(*m), max_expanded_ + 1);
     return n;
   }
 
   Context& ctx_;
   ast::Deck& out_;
+  const size_t max_expanded_;  ///< Options::max_macro_statements
   SourceLoc call_site_;  ///< the deck's statement being expanded
   std::string called_;   ///< the first macro it calls
   size_t expanded_ = 0;

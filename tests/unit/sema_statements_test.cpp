@@ -178,5 +178,33 @@ TEST(HandBuiltDeck, EmptyExpressionIsReported) {
   EXPECT_EQ(diag.diagnostics()[0].loc.column, 5u);
 }
 
+TEST_F(StatementTest, MacroExpansionLimitIsAnOption) {
+  // A body of 3 statements (one nested call of a 1-statement macro): 4 statements
+  // per use. Two uses are 8 statements, three are 12.
+  const std::string defs =
+      "MACRO Y=ONE(X)\n"
+      "   Y = X + 1.0\n"
+      "ENDMAC\n"
+      "MACRO Y=M(X)\n"
+      "   A = ONE(X)\n"
+      "   B = 2.0*A\n"
+      "   Y = B - 1.0\n"
+      "ENDMAC\n";
+  Options opts;
+  opts.max_macro_statements = 8;
+  Analyze(defs + "Z1 = M(TIME)\nZ2 = M(2.0)\nTIMER FINTIM=1.0\nEND\n", opts);
+  EXPECT_TRUE(model_) << Diagnostics();
+  Analyze(defs + "Z1 = M(TIME)\nZ2 = M(2.0)\nZ3 = M(3.0)\nTIMER FINTIM=1.0\nEND\n", opts);
+  EXPECT_FALSE(model_);
+  ASSERT_EQ(Messages().size(), 1u) << Diagnostics();
+  EXPECT_EQ(Messages()[0],
+            "deck.csmp:11:1: error: the macro expansions reach more than 8 statements here, "
+            "expanding MACRO 'M' (each use of a macro copies its body, so macros that use "
+            "others several times multiply)");
+  // The default is far above any deck of this size.
+  Analyze(defs + "Z1 = M(TIME)\nZ2 = M(2.0)\nZ3 = M(3.0)\nTIMER FINTIM=1.0\nEND\n");
+  EXPECT_TRUE(model_) << Diagnostics();
+}
+
 }  // namespace
 }  // namespace csmp::sema::testing
