@@ -34,18 +34,41 @@ cmake -S "$root" -B "$dir" -G Ninja "$cxx" \
 cmake --build "$dir" -j "$jobs" --target fuzz_parse fuzz_analyze || exit 1
 
 seeds=(tests/errors/*.csmp tests/errors/cli/*.csmp tests/golden/*.csmp models/*.csmp models/*/*.csmp)
-rc=0
-for name in fuzz_parse fuzz_analyze; do
-  corpus="$dir/long-corpus-$name"
+
+# One target: a fresh corpus from the seeds, then libFuzzer for $runs executions; its
+# output goes to $dir/NAME.log, and its last lines are shown when it ends.
+# -entropic=0: libFuzzer 14's entropic schedule spent 64-72 % of the time in its own
+# feature-frequency bookkeeping on these targets (perf), halving the executions per
+# second (fuzz_analyze 107/s against 196/s, measured side by side); the classic
+# schedule reaches the same coverage in this budget sooner.
+fuzz_one() {
+  local name=$1 corpus="$dir/long-corpus-$1"
   rm -rf "$corpus"
   mkdir -p "$corpus"
   [[ -d tests/fuzz/corpus ]] && cp -R tests/fuzz/corpus/. "$corpus/"
   for f in "${seeds[@]}"; do [[ -f "$f" ]] && cp "$f" "$corpus/$(echo "$f" | tr / _)"; done
-  echo "fuzz-long: $name, $runs executions" >&2
-  if ! "$dir/$name" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$dir/$name-" "$corpus"; then
-    echo "fuzz-long: $name FOUND A PROBLEM (inputs in $dir/$name-*)" >&2
-    rc=1
+  echo "fuzz-long: $name, $runs executions (log: $dir/$name.log)" >&2
+  "$dir/$name" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -entropic=0 -print_final_stats=1 \
+    -artifact_prefix="$dir/$name-" "$corpus" > "$dir/$name.log" 2>&1
+  local status=$?
+  grep -E '^stat::|ERROR|SUMMARY' "$dir/$name.log" | sed "s/^/$name: /" >&2
+  if [[ $status -ne 0 ]]; then
+    echo "fuzz-long: $name FOUND A PROBLEM (inputs in $dir/$name-*, details in $dir/$name.log)" >&2
   fi
-done
+  return "$status"
+}
+
+# The targets are independent: with two jobs or more they run side by side.
+rc=0
+targets=(fuzz_parse fuzz_analyze)
+if [[ $jobs -ge 2 ]]; then
+  pids=()
+  for name in "${targets[@]}"; do
+    fuzz_one "$name" &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || rc=1; done
+else
+  for name in "${targets[@]}"; do fuzz_one "$name" || rc=1; done
+fi
 exit "$rc"

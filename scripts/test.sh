@@ -135,6 +135,7 @@ asan_suite() {
 # that the run's new inputs stay out of the repository; crash files go to build-fuzz/.
 # fuzzer-no-link instruments the libraries for coverage too (the target's own
 # -fsanitize=fuzzer covers only the fuzzer's file).
+# -entropic=0 as in scripts/fuzz-long.sh (the entropic schedule halves the executions).
 run_fuzzer() {
   local name=$1
   shift
@@ -144,7 +145,7 @@ run_fuzzer() {
   if [[ -d tests/fuzz/corpus ]]; then cp -R tests/fuzz/corpus/. "$corpus/"; fi
   local seed
   for seed in "$@"; do cp "$seed" "$corpus/"; done
-  "$bdir-fuzz"/"$name" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$bdir-fuzz"/"$name" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -entropic=0 \
     -print_final_stats=1 -artifact_prefix="$bdir-fuzz"/"$name"- "$corpus"
   local rc=$?
   if [[ $rc -ne 0 ]]; then
