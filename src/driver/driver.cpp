@@ -605,6 +605,7 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   writes_.Release();
 
   ModelSystem system(prog_, slots_.data(), &rt_);
+  system.SetFortran(opt_.fortran);
   if (continued) system.SetAcceptedBefore(t0);
   std::vector<int> finish_dir;
   for (int f : run.finish) finish_dir.push_back(model_.finish.at(static_cast<size_t>(f)).direction);

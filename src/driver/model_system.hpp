@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "driver/fortran_caller.hpp"
 #include "eval/program.hpp"
 #include "solve/solver.hpp"
 
@@ -69,18 +70,22 @@ class ModelSystem final : public solve::OdeSystem {
       ydot[i] = slots_[p_.rate_slots[i]];
       sum += ydot[i] * 0.0;  // NaN or Inf anywhere makes the sum NaN
     }
-    // A subscript out of bounds or an implicit loop that failed stops the run too.
-    if (rt_ != nullptr && rt_->fault.kind != eval::RuntimeFault::Kind::kNone) sum = NAN;
-    if (!std::isnan(sum)) return true;
-    if (!failed_) {  // keep the first failing point, to say later what went wrong there
-      failed_ = true;
-      fail_time_ = t;
-      fail_state_.assign(y, y + n);
+    // A subscript out of bounds or an implicit loop that failed: no value either. The
+    // fault is the evaluation's, not the run's: the next one starts without it.
+    if (rt_ != nullptr && rt_->fault.kind != eval::RuntimeFault::Kind::kNone) {
+      sum = NAN;
+      rt_->fault = {};
     }
+    if (!std::isnan(sum)) return true;
+    // The latest failing point since the last accepted step: where the solver gave up,
+    // if it does (a trial point it steps around is forgotten at the next step).
+    failed_ = true;
+    fail_time_ = t;
+    fail_state_.assign(y, y + n);
     return false;
   }
 
-  /// The first evaluation whose derivatives were not finite, if any.
+  /// An evaluation since the last accepted step whose derivatives had no value.
   bool failed() const { return failed_; }
   double fail_time() const { return fail_time_; }
   const std::vector<double>& fail_state() const { return fail_state_; }
@@ -146,6 +151,8 @@ class ModelSystem final : public solve::OdeSystem {
 
   /// An accepted step: DYNAMIC once more at (t, y) with the memory blocks updating.
   void AcceptStep(double t, const double* y) override {
+    failed_ = false;
+    if (fortran_ != nullptr) fortran_->ClearError();  // a trial point's, stepped around
     const bool seen = t == accepted_before_;  // a continued run's start, accepted already
     accepted_before_ = std::numeric_limits<double>::quiet_NaN();
     if (p_.memory_count != 0 && rt_ != nullptr && !seen) {
@@ -159,6 +166,9 @@ class ModelSystem final : public solve::OdeSystem {
   /// blocks took that point then and must not take it twice (a second DELAY point, a
   /// second GAUSS draw) when the solver accepts its start.
   void SetAcceptedBefore(double t) { accepted_before_ = t; }
+  /// The deck's FORTRAN subprograms, whose runtime error in a trial evaluation is
+  /// forgotten with it when the step is accepted.
+  void SetFortran(FortranCaller* fortran) { fortran_ = fortran; }
   /// Called at every accepted step after the memory update (CALL DEBUG's dumps).
   void SetAcceptHook(std::function<void(double, const double*)> hook) {
     accept_hook_ = std::move(hook);
@@ -275,6 +285,7 @@ class ModelSystem final : public solve::OdeSystem {
   bool failed_ = false;
   double fail_time_ = 0;
   std::vector<double> fail_state_;
+  FortranCaller* fortran_ = nullptr;
   std::function<void(double, const double*)> accept_hook_;
   bool pattern_done_ = false;
   solve::JacobianPattern pattern_;

@@ -23,13 +23,20 @@ struct CallbackData {
   size_t n = 0;
   const double* relerr = nullptr;  ///< n entries
   const double* abserr = nullptr;  ///< n entries
-  bool rhs_failed = false;         ///< an evaluation failed; the run stops
-  double fail_time = 0;            ///< the time of that evaluation
+  /// An evaluation failed since the last accepted step (the latest is kept): a trial
+  /// point of a step, which the solver retries smaller, or, if it gives up, the cause.
+  bool rhs_failed = false;
+  /// CVODE: a failed evaluation is answered "recoverable" (it retries the step smaller);
+  /// ERKStep 6.4 takes every failure as final, so integrate.cpp restarts it smaller.
+  bool recoverable = false;
+  bool gave_up = false;  ///< a failure no smaller step can help: the run ends
+  double fail_time = 0;  ///< the time of that evaluation
+  long failed_evals = 0; ///< all of them (Stats::failed_evals)
   std::string fail_reason;
   int fail_state = -1;         ///< the first state that was NaN or infinite there, if that was why
   double fail_value = 0;       ///< and its value
   std::string solver_message;  ///< the last error message SUNDIALS reported
-  double step_end = 0;         ///< ERKStep: where the last accepted step ended
+  double step_end = 0;         ///< where the last accepted step ended
   /// The solver controls each step's error to this fraction of ABSERR + RELERR*|Y|
   /// (RKS: kRksToleranceScale, docs/methods.md §1); 1 for the multistep methods.
   double tolerance_scale = 1.0;
@@ -65,6 +72,9 @@ class AdaptiveBackend {
   virtual bool Rebind(const Settings& s, CallbackData& cb) = 0;
   /// (Re)starts at (t, y) with the integration not to pass t_stop. Returns false on error.
   virtual bool Restart(double t, N_Vector y, double t_stop) = 0;
+  /// Restart with a first step of h0 (after a failed trial evaluation); the steps of
+  /// later restarts are chosen as before again.
+  virtual bool RestartWithStep(double t, N_Vector y, double t_stop, double h0) = 0;
   /// Takes one internal step towards tout (not past the stop time): y and t_reached
   /// are the state and time where it ended (the root, for kRoot).
   virtual StepOutcome OneStep(double tout, N_Vector y, double* t_reached) = 0;

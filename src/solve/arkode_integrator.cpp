@@ -19,6 +19,7 @@ class ErkBackend final : public AdaptiveBackend {
   bool Setup(SUNContext ctx, N_Vector y0);
   bool Rebind(const Settings& s, CallbackData& cb) override;
   bool Restart(double t, N_Vector y, double t_stop) override;
+  bool RestartWithStep(double t, N_Vector y, double t_stop, double h0) override;
   StepOutcome OneStep(double tout, N_Vector y, double* t_reached) override;
   bool Interpolate(double t, N_Vector y) override { return Ok(ERKStepGetDky(mem_.get(), t, 0, y)); }
   const std::vector<int>& RootFlags() override;
@@ -43,6 +44,7 @@ class ErkBackend final : public AdaptiveBackend {
   const Settings* s_;  ///< the run's (Rebind: the next run's)
   CallbackData* cb_;
   int flag_ = 0;
+  bool init_step_set_ = false;  ///< RestartWithStep's first step is pending
   Counters base_;
   std::vector<int> roots_found_;
   sundials::ErkMemory mem_;
@@ -86,6 +88,7 @@ bool ErkBackend::Rebind(const Settings& s, CallbackData& cb) {
   void* m = mem_.get();
   if (!Ok(ERKStepSetErrHandlerFn(m, ErrorCallback, cb_)) || !Ok(ERKStepSetUserData(m, cb_)))
     return false;
+  init_step_set_ = false;
   cb_->tolerance_scale = kRksToleranceScale;
   if (!Ok(ERKStepSetMinStep(m, s_->delmin > 0 ? s_->delmin : 0.0))) return false;
   if (!Ok(ERKStepSetMaxStep(m, s_->delmax > 0 ? s_->delmax : 0.0))) return false;
@@ -103,11 +106,24 @@ bool ErkBackend::Restart(double t, N_Vector y, double t_stop) {
   return Ok(ERKStepSetStopTime(m, t_stop));
 }
 
+bool ErkBackend::RestartWithStep(double t, N_Vector y, double t_stop, double h0) {
+  // ERKStep reads the initial step at the first step after the restart: it is put
+  // back (DELT or SUNDIALS' estimate) once that step is taken.
+  if (!Ok(ERKStepSetInitStep(mem_.get(), h0))) return false;
+  init_step_set_ = true;
+  return Restart(t, y, t_stop);
+}
+
 StepOutcome ErkBackend::OneStep(double tout, N_Vector y, double* t_reached) {
   const int flag = ERKStepEvolve(mem_.get(), tout, y, t_reached, ARK_ONE_STEP);
   if (!Ok(flag)) {
     *t_reached = cb_->step_end;  // y holds the state there, not at the failing stage
     return StepOutcome::kError;
+  }
+  if (init_step_set_) {
+    init_step_set_ = false;
+    if (!Ok(ERKStepSetInitStep(mem_.get(), s_->delt > 0 ? s_->delt : 0.0)))
+      return StepOutcome::kError;
   }
   if (flag == ARK_ROOT_RETURN) return StepOutcome::kRoot;
   if (flag == ARK_TSTOP_RETURN) return StepOutcome::kStopTime;

@@ -32,6 +32,7 @@ class CvodeBackend final : public AdaptiveBackend {
   bool Setup(SUNContext ctx, N_Vector y0);
   bool Rebind(const Settings& s, CallbackData& cb) override;
   bool Restart(double t, N_Vector y, double t_stop) override;
+  bool RestartWithStep(double t, N_Vector y, double t_stop, double h0) override;
   StepOutcome OneStep(double tout, N_Vector y, double* t_reached) override;
   bool Interpolate(double t, N_Vector y) override { return Ok(CVodeGetDky(mem_.get(), t, 0, y)); }
   const std::vector<int>& RootFlags() override;
@@ -63,6 +64,7 @@ class CvodeBackend final : public AdaptiveBackend {
   CallbackData* cb_;
   bool stiff_ = false;
   int flag_ = 0;
+  bool init_step_set_ = false;  ///< RestartWithStep's first step is pending
   Counters base_;
   std::vector<int> roots_found_;
   std::unique_ptr<JacobianBuilder> jac_;  ///< null: CVODE's difference quotients
@@ -84,6 +86,7 @@ bool CvodeBackend::Setup(SUNContext ctx, N_Vector y0) {
   }
   void* m = mem_.get();
   if (!Ok(CVodeSetErrHandlerFn(m, ErrorCallback, cb_))) return false;
+  cb_->recoverable = true;
   if (!Ok(CVodeInit(m, RhsCallback, s_->t0, y0))) return false;
   if (!Ok(CVodeSetUserData(m, cb_)) || !Ok(CVodeWFtolerances(m, EwtCallback))) return false;
   if (stiff_) {
@@ -172,6 +175,8 @@ bool CvodeBackend::Rebind(const Settings& s, CallbackData& cb) {
   void* m = mem_.get();
   if (!Ok(CVodeSetErrHandlerFn(m, ErrorCallback, cb_)) || !Ok(CVodeSetUserData(m, cb_)))
     return false;
+  cb_->recoverable = true;
+  init_step_set_ = false;
   if (!Ok(CVodeSetMinStep(m, s_->delmin > 0 ? s_->delmin : 0.0))) return false;
   if (!Ok(CVodeSetMaxStep(m, s_->delmax > 0 ? s_->delmax : 0.0))) return false;
   if (!Ok(CVodeSetInitStep(m, s_->delt > 0 ? s_->delt : 0.0))) return false;
@@ -200,6 +205,7 @@ bool CvodeBackend::Restart(double t, N_Vector y, double t_stop) {
   // Also at the first start: SwitchModes may have set states at t0.
   if (!Ok(CVodeReInit(m, t, y)) || !InitRoots()) return false;
   base_ = Read();
+  cb_->step_end = t;
   // The linear solver's counters (its difference-quotient evaluations, the Jacobian
   // evaluations) restart at zero only at the first step after CVodeReInit (the linear
   // solver's initialisation), so their reading now belongs to the run before.
@@ -208,9 +214,22 @@ bool CvodeBackend::Restart(double t, N_Vector y, double t_stop) {
   return Ok(CVodeSetStopTime(m, t_stop));
 }
 
+bool CvodeBackend::RestartWithStep(double t, N_Vector y, double t_stop, double h0) {
+  // CVODE reads the initial step at the first step after the restart: it is put back
+  // (DELT or SUNDIALS' estimate) once that step is taken.
+  if (!Ok(CVodeSetInitStep(mem_.get(), h0))) return false;
+  init_step_set_ = true;
+  return Restart(t, y, t_stop);
+}
+
 StepOutcome CvodeBackend::OneStep(double tout, N_Vector y, double* t_reached) {
   const int flag = CVode(mem_.get(), tout, y, t_reached, CV_ONE_STEP);
   if (!Ok(flag)) return StepOutcome::kError;
+  if (init_step_set_) {
+    init_step_set_ = false;
+    if (!Ok(CVodeSetInitStep(mem_.get(), s_->delt > 0 ? s_->delt : 0.0))) return StepOutcome::kError;
+  }
+  cb_->step_end = *t_reached;
   if (flag == CV_ROOT_RETURN) return StepOutcome::kRoot;
   if (flag == CV_TSTOP_RETURN) return StepOutcome::kStopTime;
   return StepOutcome::kReached;

@@ -103,9 +103,14 @@ class AdaptiveRun {
  public:
   AdaptiveRun(OdeSystem& system, const Settings& s, std::vector<double>& y, const Sampler& sample)
       : system_(system), s_(s), y_(y), sample_(sample) {}
-  Result Run();
+  Result Run() {
+    Result r = Body();
+    r.stats.failed_evals = cb_.failed_evals;
+    return r;
+  }
 
  private:
+  Result Body();
   bool Setup();
   bool IntegrateInterval(double lo, double hi);
   /// Samples the output times up to t (inclusive) with the current state.
@@ -119,6 +124,9 @@ class AdaptiveRun {
     return false;
   }
   bool Fail(double t_reached);
+  /// After a step failed at time t: true when a trial evaluation inside the step had no
+  /// value and the integrator is restarted at t with a smaller first step.
+  bool RetryAfterTrialFailure(double t, double hi);
   /// A root at t: false (run over) for a FINISH condition, else the switching event is
   /// handled and the integrator restarted there.
   bool OnRoot(double t, double hi);
@@ -137,6 +145,7 @@ class AdaptiveRun {
   bool accept_at_start_ = false;  ///< the last step ended at a breakpoint
   double last_event_ = -std::numeric_limits<double>::infinity();
   int events_here_ = 0;  ///< consecutive switching events without the time advancing
+  int retries_here_ = 0;  ///< RetryAfterTrialFailure without a step accepted since
   Result result_;
 };
 
@@ -238,6 +247,29 @@ bool AdaptiveRun::Fail(double t_reached) {
   return false;
 }
 
+// A trial point of a step (a stage, a predicted state, an iteration) may lie where the
+// model has no value although the solution never goes there: the square root of a
+// state that only an overshooting stage makes negative. CVODE retries such a step
+// smaller itself (the callback answers "recoverable"); ERKStep 6.4 cannot, so the run
+// restarts at the last accepted point with a quarter of the step, and of the distance
+// to the failing point. The accepted point itself failing, DELMIN reached, or 40
+// retries without a step accepted are a failure of the run, reported at the latest
+// failing point.
+bool AdaptiveRun::RetryAfterTrialFailure(double t, double hi) {
+  constexpr int kRetriesHere = 40;
+  if (!cb_.rhs_failed || cb_.gave_up || !(cb_.fail_time > t) || !std::isfinite(cb_.fail_time))
+    return false;
+  if (++retries_here_ > kRetriesHere) return false;
+  const double h_failed = std::fabs(backend_->CurrentStep());
+  double h0 = cb_.fail_time - t;
+  if (h_failed > 0 && std::isfinite(h_failed)) h0 = std::fmin(h0, h_failed);
+  h0 /= 4;
+  if (h0 <= std::fmax(s_.delmin, 4 * Tiny(t, hi)) || t + h0 >= hi) return false;
+  backend_->HarvestStats(result_.stats);
+  ++result_.stats.restarts;
+  return backend_->RestartWithStep(t, yv_, hi, h0);
+}
+
 // A switching event: the rows before t come from the interpolant with the old modes, the
 // step is accepted at the root, the model decides its switches there (possibly setting
 // states), the rows at t show the new modes, and the integrator restarts at t.
@@ -301,7 +333,13 @@ bool AdaptiveRun::IntegrateInterval(double lo, double hi) {
                            s_.output_times[out_] - t > EventTimeTolerance(t);
     const double tout = to_output ? s_.output_times[out_] : hi;
     const StepOutcome outcome = backend_->OneStep(tout, yv_, &t);
-    if (outcome == StepOutcome::kError) return Fail(t);
+    if (outcome == StepOutcome::kError) {
+      if (RetryAfterTrialFailure(t, hi)) continue;
+      return Fail(t);
+    }
+    // A step was accepted: the trial points that failed on the way are history.
+    cb_.rhs_failed = false;
+    retries_here_ = 0;
     if (outcome == StepOutcome::kRoot) {
       if (!OnRoot(t, hi)) return false;
       if (hi - t <= Tiny(t, hi)) break;
@@ -326,7 +364,7 @@ bool AdaptiveRun::IntegrateInterval(double lo, double hi) {
   return true;
 }
 
-Result AdaptiveRun::Run() {
+Result AdaptiveRun::Body() {
   if (!Setup()) return result_;
   std::vector<double> bounds{s_.t0};
   for (double b : s_.breakpoints) {

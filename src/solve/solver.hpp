@@ -147,6 +147,9 @@ struct Stats {
   long restarts = 0;   ///< at breakpoints and switching events
   long events = 0;     ///< switching events (roots of switching functions)
   long jac_evals = 0;  ///< Jacobian evaluations (METHOD STIFF)
+  /// Trial evaluations without a value (NaN, a fault) that the solver stepped around by
+  /// retrying the step smaller (docs/methods.md, "trial evaluations").
+  long failed_evals = 0;
   /// METHOD STIFF: the Jacobian used, e.g. "exact, sparse (KLU), 3 sweeps of 3 columns".
   std::string jacobian;
   /// --jacobian-check: the largest |exact - central| / scale over all evaluations, and where.

@@ -6,6 +6,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include <cfloat>
 #include <cmath>
 
 #include "solve/adaptive_backend.hpp"
@@ -18,29 +19,38 @@ namespace {
 
 CallbackData& Data(void* user_data) { return *static_cast<CallbackData*>(user_data); }
 
+/// A failed evaluation: recorded (the latest one: if the solver gives up, it is where)
+/// and answered recoverable where the solver can retry the step with a smaller one.
 int Fail(CallbackData& cb, double t, const char* reason) {
-  if (!cb.rhs_failed) {  // keep the first failure: it is the cause
-    cb.rhs_failed = true;
-    cb.fail_time = t;
-    cb.fail_reason = reason;
-  }
-  return -1;  // unrecoverable: the run stops at this time
+  cb.rhs_failed = true;
+  ++cb.failed_evals;
+  cb.fail_time = t;
+  cb.fail_reason = reason;
+  if (!cb.recoverable) return -1;
+  // No smaller step can help a point within roundoff of the last accepted time (with
+  // DELMIN = 0, CVODE would go on retrying steps that no longer advance the time).
+  const double tn = cb.step_end;
+  if (std::fabs(t - tn) > 64 * DBL_EPSILON * std::fmax(1.0, std::fabs(tn))) return 1;
+  cb.gave_up = true;
+  return -1;
 }
 
 }  // namespace
 
-// Once an evaluation failed, every later one fails too: CVODE's fixed-point path
-// (SUNDIALS 6.4.1) retries an unrecoverable failure with a smaller step, and would
-// otherwise creep up to the failing time in ever smaller steps without end.
+// A trial point of a step where the model has no value (a NaN, a fault) is not a
+// failure of the run: the step is retried smaller, and only when the solver can go no
+// further is the latest failing point reported (docs/methods.md, "trial evaluations").
 int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   CallbackData& cb = Data(user_data);
-  if (cb.rhs_failed) return -1;
+  // CVODE's fixed-point path (SUNDIALS 6.4.1) retries even an unrecoverable failure
+  // with a smaller step: once given up, every evaluation fails until the run ends.
+  if (cb.gave_up) return -1;
   const double* yv = N_VGetArrayPointer_Serial(y);
   const char* why = EvaluateDerivatives(*cb.system, t, yv, N_VGetArrayPointer_Serial(ydot), cb.n);
   if (why == nullptr) return 0;
   // Name the state when a step's update left one without a value.
   cb.fail_state = FirstNonFinite(yv, cb.n);
-  if (cb.fail_state >= 0) cb.fail_value = yv[cb.fail_state];
+  cb.fail_value = cb.fail_state >= 0 ? yv[cb.fail_state] : 0.0;
   return Fail(cb, t, why);
 }
 
@@ -59,8 +69,8 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   for (size_t i = 0; i < cb.n; ++i) {
     const double bound = cb.tolerance_scale * (cb.abserr[i] + cb.relerr[i] * std::fabs(yd[i]));
     if (!(bound > 0) || !std::isfinite(bound)) {
-      return Fail(cb, std::nan(""),
-                  "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
+      Fail(cb, std::nan(""), "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
+      return -1;  // the weights are the accepted state's: nothing to retry
     }
     wd[i] = 1.0 / bound;
   }
@@ -72,7 +82,7 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
 int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
                 N_Vector tmp1, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
   CallbackData& cb = Data(user_data);
-  if (cb.rhs_failed) return -1;
+  if (cb.gave_up) return -1;
   JacobianBuilder& jb = *cb.jacobian;
   const double* yd = N_VGetArrayPointer_Serial(y);
   if (!AllFinite(yd, cb.n)) return Fail(cb, t, "a state variable is NaN or infinite");

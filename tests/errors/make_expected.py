@@ -900,7 +900,7 @@ E.update({
      [(3, 4, "rate of 'Y' becomes -Inf here")]),
   ],
   'runtime_log_of_negative': [
-    (6, 1, 'error', "run 1: simulation failed at TIME = 0.503563: rate of 'Y' is NaN",
+    (6, 1, 'error', "run 1: simulation failed at TIME = 0.5: rate of 'Y' is NaN",
      [(3, 4, "rate of 'Y' becomes NaN here")]),
   ],
   'runtime_overflow': [
@@ -1030,11 +1030,11 @@ E.update({
      [(3, 4, "rate of 'Y' becomes +Inf here")]),
   ],
   'runtime_afgen_nan': [
-    (7, 1, 'error', "run 1: simulation failed at TIME = 0.563766: 'X' is NaN",
+    (7, 1, 'error', "run 1: simulation failed at TIME = 0.5: 'X' is NaN",
      [(3, 4, "'X' becomes NaN here")]),
   ],
   'runtime_subscript_variable': [
-    (12, 1, 'error', "run 1: simulation failed at TIME = 0.851413: subscript 4 of 'A' is "
+    (12, 1, 'error', "run 1: simulation failed at TIME = 0.75: subscript 4 of 'A' is "
                     'outside its bounds, 1 to 3',
      [(7, 7, "in 'Z'")]),
   ],

@@ -15,6 +15,27 @@ Csv RunCsv(const std::string& deck) {
   return ParseCsv(o.out);
 }
 
+// The trial points of a step may lie where the model has no value (here ALOG of an
+// overshooting negative Y) although the solution never goes there: every adaptive
+// method steps around them. Y = EXP(-10*TIME) near ABSERR; X = -5*TIME**2, whose error
+// is Y's relative one integrated (1 % allowed at these tolerances).
+TEST(Analytic, TrialPointsOutsideTheModelsDomainAreSteppedAround) {
+  for (const char* method : {"RKS", "RKSDP", "MILNE", "STIFF"}) {
+    Outcome o = RunCsmp(std::string("run --format csv --method ") + method +
+                        " tests/golden/trial_domain.csmp");
+    ASSERT_EQ(o.exit_code, 0) << method << "\n" << o.err;
+    Csv csv = ParseCsv(o.out);
+    ASSERT_EQ(csv.rows.size(), 9u) << method;
+    for (size_t i = 0; i < csv.rows.size(); ++i) {
+      const double t = csv.Value(i, "TIME");
+      // ABSERR bounds the local error; the global one of BDF here is up to 1.6 times it.
+      EXPECT_NEAR(csv.Value(i, "Y"), std::exp(-10 * t), 2.5e-4) << method << " TIME " << t;
+      EXPECT_NEAR(csv.Value(i, "X"), -5 * t * t, 0.01 * 5 * t * t + 1e-6)
+          << method << " TIME " << t;
+    }
+  }
+}
+
 TEST(Analytic, ExponentialDecay) {
   Csv csv = RunCsv("tests/golden/decay.csmp");
   ASSERT_EQ(csv.rows.size(), 21u);  // TIME 0, 0.5, ..., 10

@@ -191,8 +191,10 @@ TEST(Cli, NumericalFailureNamesRunTimeAndStatement) {
       "tests/golden/fails.csmp:8:1: error: run 1: simulation failed at TIME = ";
   ASSERT_EQ(o.err.rfind(head, 0), 0u) << o.err;
   double t = std::strtod(o.err.c_str() + head.size(), nullptr);
-  EXPECT_GT(t, 1.0);  // the square root fails only past TIME 1
-  EXPECT_LE(t, 1.25);
+  // The square root fails only past TIME 1: the trial points beyond it are stepped
+  // around until the step cannot get closer, within DELMIN (1E-7 here) of TIME 1.
+  EXPECT_GE(t, 1.0);
+  EXPECT_LE(t, 1.0 + 1e-6);
   EXPECT_NE(o.err.find(": 'R' is NaN\n"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("tests/golden/fails.csmp:4:4: note: 'R' becomes NaN here\n"
                        "    4 |    R = SQRT(1.0 - TIME)\n"),
