@@ -17,6 +17,11 @@ Diagnostic& DiagnosticSink::Warning(SourceLoc loc, std::string message) {
 }
 
 Diagnostic& DiagnosticSink::Add(Severity severity, SourceLoc loc, std::string message) {
+  if (loc.expansion != 0 &&
+      !in_expansions_.emplace(severity, loc.file, loc.line, loc.column, message).second) {
+    repeat_ = Diagnostic{severity, loc, std::move(message), {}, {}};
+    return repeat_;
+  }
   Diagnostic d{severity, loc, std::move(message), {}, {}};
   // Each step outwards: the call that made this expansion, which may lie in another.
   for (uint32_t id = loc.expansion; id != 0 && id <= expansions_.size();) {
@@ -44,6 +49,7 @@ void DiagnosticSink::AddNote(Diagnostic& d, SourceLoc loc, std::string message) 
 
 void DiagnosticSink::Clear() {
   diagnostics_.clear();
+  in_expansions_.clear();
   error_count_ = 0;
 }
 

@@ -7,7 +7,9 @@
 //   deck.csmp:14:12: note: did you mean 'THETDT'?
 #pragma once
 
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "base/source.hpp"
@@ -61,6 +63,12 @@ class DiagnosticSink {
   std::vector<Diagnostic> diagnostics_;
   std::vector<Expansion> expansions_;  ///< kept by Clear: positions still refer to them
   int error_count_ = 0;
+  /// Diagnostics made inside macro expansions, by severity, position in the definition
+  /// and message: a body's error is said at its first expansion only (a macro used a
+  /// thousand times would otherwise say it a thousand times). Repeats are counted as
+  /// errors but kept in `repeat_`, which is not reported.
+  std::set<std::tuple<Severity, uint32_t, uint32_t, uint32_t, std::string>> in_expansions_;
+  Diagnostic repeat_;
 };
 
 /// "path:line:col: error: message", the card with a caret, then the notes.

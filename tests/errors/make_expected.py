@@ -1491,6 +1491,12 @@ E.update({
                                [(1, 9, "'M0' is defined here"),
                                 (7, 9, "in expansion of macro 'M1' called here")])],
 })
+E.update({
+  # An error in a macro's body found after expansion is said at the first expansion
+  # only (four uses would say it four times).
+  'macro_body_error_once': [(2, 32, 'error', "unknown function 'FILTR'",
+                             [(5, 9, "in expansion of macro 'LAG' called here")])],
+})
 # -- end of diagnostics --
 
 
