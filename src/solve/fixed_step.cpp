@@ -441,6 +441,15 @@ Result RksS360Run::Run() {
     have_f0 = true;
     if (const char* e = TwoHalves(t, step, t_end)) {
       y_ = y0_;
+      // A trial point of the step without a value: halved, as for the error test, down
+      // to DELMIN (docs/methods.md, "trial evaluations").
+      const double halved = s360::Div(step, 2.0);
+      if (stepper_.fail_time() > t && !(halved < s_.delmin || halved == 0)) {
+        ++result_.stats.failed_evals;
+        ++result_.stats.failed_steps;
+        h = halved;
+        continue;
+      }
       return Fail(t, fmt::format("at TIME = {:.10g}: {}", stepper_.fail_time(), e));
     }
     const double r = SimpsonError(step);

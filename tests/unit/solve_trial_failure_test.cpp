@@ -92,6 +92,25 @@ TEST_P(TrialFailure, AFailureTheStepCannotGetBelowEndsTheRunThere) {
   EXPECT_DOUBLE_EQ(rows.back(), 0.5);  // 0.75 itself is not reached
 }
 
+// CSMP's own RKS (--compat 360) halves the step as for its error test.
+TEST(TrialFailureS360, RksHalvesTheStepAroundTrialPointsWithoutAValue) {
+  ShortReach sys(0.02);
+  Settings s = MakeSettings(Method::kRks, 4.0, 0.0625, 1, 1e-4, 1e-4, 0.5);
+  s.s360 = true;
+  s.delmin = 1e-6;
+  std::vector<double> y{1.0};
+  std::vector<std::pair<double, double>> rows;
+  Result r = Integrate(sys, s, y, [&](double t, const double* v) {
+    rows.emplace_back(t, v[0]);
+    return true;
+  });
+  ASSERT_EQ(r.status, Result::Status::kFinished) << r.message;
+  EXPECT_GT(sys.failed, 0);
+  EXPECT_GT(r.stats.failed_evals, 0);
+  ASSERT_EQ(rows.size(), 9u);
+  for (auto [t, v] : rows) EXPECT_NEAR(v, std::exp(-t), 1e-4) << "TIME " << t;
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, TrialFailure,
                          ::testing::Values(Method::kRks, Method::kRksdp, Method::kMilne,
                                            Method::kStiff));
