@@ -25,8 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   csmp::sema::Options options;
   // A 1 KB deck of nested macros may make 100000 statements by right, a test of the
   // front end's speed (benchmarked), not of its logic: the limit's logic is the same
-  // at 5000, and under ASan an input then stays well within the 1 s limit per input.
-  options.max_macro_statements = 5000;
+  // at 1000. Under ASan a 5000-statement expansion took 0.5 s, and past the 1 s limit
+  // per input on a loaded machine (tests/fuzz/corpus/slow-macro-*.csmp).
+  options.max_macro_statements = 1000;
   if (!cards.fortran.empty()) {
     // The subprograms are compiled for their own sake; the model sees none of them
     // (their calls are then taken as already reported, as after a FORTRAN error).
