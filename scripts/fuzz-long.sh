@@ -52,7 +52,9 @@ fuzz_one() {
     -artifact_prefix="$dir/$name-" "$corpus" > "$dir/$name.log" 2>&1
   local status=$?
   grep -E '^stat::|ERROR|SUMMARY' "$dir/$name.log" | sed "s/^/$name: /" >&2
-  if [[ $status -ne 0 ]]; then
+  if [[ $status -eq 72 ]]; then  # libFuzzer's -interrupted_exitcode: stopped by a signal
+    echo "fuzz-long: $name interrupted before $runs executions (nothing found)" >&2
+  elif [[ $status -ne 0 ]]; then
     echo "fuzz-long: $name FOUND A PROBLEM (inputs in $dir/$name-*, details in $dir/$name.log)" >&2
   fi
   return "$status"
