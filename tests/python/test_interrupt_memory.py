@@ -25,8 +25,11 @@ STOP
 """
 
 CHILD = """
-import sys, time
+import signal, sys, time
 import csmp
+# A child started from a background job inherits SIGINT ignored, and Python then keeps
+# it so: Ctrl-C's handler as in an interactive session, whoever started the tests.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 deck = csmp.loads({long!r}, name="long.csmp")
 print("ready", flush=True)
 start = time.monotonic()
