@@ -317,8 +317,7 @@ int Run(const CommonArgs& common, const RunArgs& args) {
       std::cerr << "run " << result.indices[i] << ": steps " << s.steps << ", rhs evaluations "
                 << s.rhs_evals << ", failed steps " << s.failed_steps << ", restarts " << s.restarts
                 << ", switching events " << s.events;
-      if (s.failed_evals > 0)
-        std::cerr << ", failed trial evaluations " << s.failed_evals;
+      if (s.failed_evals > 0) std::cerr << ", failed trial evaluations " << s.failed_evals;
       if (!s.jacobian.empty())
         std::cerr << ", jacobian evaluations " << s.jac_evals << " (" << s.jacobian << ")";
       if (s.check_deviation >= 0)

@@ -153,7 +153,7 @@ class ModelSystem final : public solve::OdeSystem {
   void AcceptStep(double t, const double* y) override {
     failed_ = false;
     if (fortran_ != nullptr) fortran_->ClearError();  // a trial point's, stepped around
-    const bool seen = t == accepted_before_;  // a continued run's start, accepted already
+    const bool seen = t == accepted_before_;          // a continued run's start, accepted already
     accepted_before_ = std::numeric_limits<double>::quiet_NaN();
     if (p_.memory_count != 0 && rt_ != nullptr && !seen) {
       rt_->accepting = true;

@@ -507,7 +507,6 @@ class Expander {
     return false;
   }
 
-
   /// The statements one expansion of m emits (as Budget counts them): its body, and the
   /// expansion of every macro its statements call. Saturates past the limit.
   size_t ExpansionSize(MacroDef& m) {
@@ -539,7 +538,8 @@ class Expander {
     if (c == nullptr) return 0;
     const ast::Call& call = c->get();
     size_t n = 0;
-    for (const ast::Expression& arg : call.args) n = std::min(n + CallsSize(arg), max_expanded_ + 1);
+    for (const ast::Expression& arg : call.args)
+      n = std::min(n + CallsSize(arg), max_expanded_ + 1);
     if (MacroDef* m = Find(call.function.name); m != nullptr && !m->bad)
       n = std::min(n + ExpansionSize(*m), max_expanded_ + 1);
     return n;
@@ -548,8 +548,8 @@ class Expander {
   Context& ctx_;
   ast::Deck& out_;
   const size_t max_expanded_;  ///< Options::max_macro_statements
-  SourceLoc call_site_;  ///< the deck's statement being expanded
-  std::string called_;   ///< the first macro it calls
+  SourceLoc call_site_;        ///< the deck's statement being expanded
+  std::string called_;         ///< the first macro it calls
   size_t expanded_ = 0;
   size_t failures_ = 0;  ///< statements replaced by placeholders after an error
   bool over_budget_ = false;

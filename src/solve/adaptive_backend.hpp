@@ -29,9 +29,9 @@ struct CallbackData {
   /// CVODE: a failed evaluation is answered "recoverable" (it retries the step smaller);
   /// ERKStep 6.4 takes every failure as final, so integrate.cpp restarts it smaller.
   bool recoverable = false;
-  bool gave_up = false;  ///< a failure no smaller step can help: the run ends
-  double fail_time = 0;  ///< the time of that evaluation
-  long failed_evals = 0; ///< all of them (Stats::failed_evals)
+  bool gave_up = false;   ///< a failure no smaller step can help: the run ends
+  double fail_time = 0;   ///< the time of that evaluation
+  long failed_evals = 0;  ///< all of them (Stats::failed_evals)
   std::string fail_reason;
   int fail_state = -1;         ///< the first state that was NaN or infinite there, if that was why
   double fail_value = 0;       ///< and its value

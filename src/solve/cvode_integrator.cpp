@@ -227,7 +227,8 @@ StepOutcome CvodeBackend::OneStep(double tout, N_Vector y, double* t_reached) {
   if (!Ok(flag)) return StepOutcome::kError;
   if (init_step_set_) {
     init_step_set_ = false;
-    if (!Ok(CVodeSetInitStep(mem_.get(), s_->delt > 0 ? s_->delt : 0.0))) return StepOutcome::kError;
+    if (!Ok(CVodeSetInitStep(mem_.get(), s_->delt > 0 ? s_->delt : 0.0)))
+      return StepOutcome::kError;
   }
   cb_->step_end = *t_reached;
   if (flag == CV_ROOT_RETURN) return StepOutcome::kRoot;

@@ -144,7 +144,7 @@ class AdaptiveRun {
   bool started_ = false;
   bool accept_at_start_ = false;  ///< the last step ended at a breakpoint
   double last_event_ = -std::numeric_limits<double>::infinity();
-  int events_here_ = 0;  ///< consecutive switching events without the time advancing
+  int events_here_ = 0;   ///< consecutive switching events without the time advancing
   int retries_here_ = 0;  ///< RetryAfterTrialFailure without a step accepted since
   Result result_;
 };

@@ -69,7 +69,8 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   for (size_t i = 0; i < cb.n; ++i) {
     const double bound = cb.tolerance_scale * (cb.abserr[i] + cb.relerr[i] * std::fabs(yd[i]));
     if (!(bound > 0) || !std::isfinite(bound)) {
-      Fail(cb, std::nan(""), "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
+      Fail(cb, std::nan(""),
+           "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
       return -1;  // the weights are the accepted state's: nothing to retry
     }
     wd[i] = 1.0 / bound;
