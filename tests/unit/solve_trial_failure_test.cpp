@@ -14,6 +14,8 @@ namespace csmp::solve {
 namespace {
 
 using testing::MakeSettings;
+using testing::Recorder;
+using testing::Sample;
 
 // dy/dt = -y, y(0) = 1, with no value at any point farther than `reach` from the last
 // accepted state: a step that is too long fails in its trial points only.
@@ -56,16 +58,13 @@ TEST_P(TrialFailure, TrialPointsWithoutAValueAreSteppedAround) {
   Settings s = MakeSettings(GetParam(), 4.0, 0.0, 1, 1e-6, 1e-8, 0.5);
   s.delmin = 1e-9;
   std::vector<double> y{1.0};
-  std::vector<std::pair<double, double>> rows;
-  Result r = Integrate(sys, s, y, [&](double t, const double* v) {
-    rows.emplace_back(t, v[0]);
-    return true;
-  });
+  std::vector<Sample> rows;
+  Result r = Integrate(sys, s, y, Recorder(rows, 1));
   ASSERT_EQ(r.status, Result::Status::kFinished) << r.message;
   EXPECT_GT(sys.failed, 0);  // the solver did try the longer steps
   EXPECT_EQ(r.stats.failed_evals, sys.failed);
   ASSERT_EQ(rows.size(), 9u);
-  for (auto [t, v] : rows) EXPECT_NEAR(v, std::exp(-t), 1e-5) << "TIME " << t;
+  for (const Sample& row : rows) EXPECT_NEAR(row.y[0], std::exp(-row.t), 1e-5) << "TIME " << row.t;
 }
 
 TEST_P(TrialFailure, AFailureTheStepCannotGetBelowEndsTheRunThere) {
@@ -73,11 +72,8 @@ TEST_P(TrialFailure, AFailureTheStepCannotGetBelowEndsTheRunThere) {
   Settings s = MakeSettings(GetParam(), 2.0, 0.0, 1, 1e-6, 1e-8, 0.25);
   s.delmin = 1e-7;
   std::vector<double> y{1.0};
-  std::vector<double> rows;
-  Result r = Integrate(sys, s, y, [&](double t, const double*) {
-    rows.push_back(t);
-    return true;
-  });
+  std::vector<Sample> rows;
+  Result r = Integrate(sys, s, y, Recorder(rows, 1));
   ASSERT_EQ(r.status, Result::Status::kFailed);
   // Reported at the latest failing point, just past the edge at t = 0.75, and the
   // solution rows stop before it.
@@ -89,7 +85,7 @@ TEST_P(TrialFailure, AFailureTheStepCannotGetBelowEndsTheRunThere) {
   EXPECT_LT(r.t_end, 0.75 + 1e-12);
   EXPECT_GT(r.t_end, 0.75 - 1e-4);
   ASSERT_FALSE(rows.empty());
-  EXPECT_DOUBLE_EQ(rows.back(), 0.5);  // 0.75 itself is not reached
+  EXPECT_DOUBLE_EQ(rows.back().t, 0.5);  // 0.75 itself is not reached
 }
 
 // CSMP's own RKS (--compat 360) halves the step as for its error test.
@@ -99,16 +95,13 @@ TEST(TrialFailureS360, RksHalvesTheStepAroundTrialPointsWithoutAValue) {
   s.s360 = true;
   s.delmin = 1e-6;
   std::vector<double> y{1.0};
-  std::vector<std::pair<double, double>> rows;
-  Result r = Integrate(sys, s, y, [&](double t, const double* v) {
-    rows.emplace_back(t, v[0]);
-    return true;
-  });
+  std::vector<Sample> rows;
+  Result r = Integrate(sys, s, y, Recorder(rows, 1));
   ASSERT_EQ(r.status, Result::Status::kFinished) << r.message;
   EXPECT_GT(sys.failed, 0);
   EXPECT_GT(r.stats.failed_evals, 0);
   ASSERT_EQ(rows.size(), 9u);
-  for (auto [t, v] : rows) EXPECT_NEAR(v, std::exp(-t), 1e-4) << "TIME " << t;
+  for (const Sample& row : rows) EXPECT_NEAR(row.y[0], std::exp(-row.t), 1e-4) << "TIME " << row.t;
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, TrialFailure,
