@@ -5,7 +5,8 @@
 # copies in build-fuzz/ (the repository is never written); crash, leak and timeout inputs
 # go to build-fuzz/NAME-*. Exit status non-zero if a target found anything.
 #
-# Environment: CSMP_JOBS (default 2), CSMP_FUZZ_RUNS, CSMP_BUILD_DIR (default build).
+# Environment: CSMP_JOBS (default 2), CSMP_FUZZ_RUNS, CSMP_FUZZ_MAX_LEN (default 2048),
+# CSMP_BUILD_DIR (default build).
 set -uo pipefail
 cd "$(dirname "$0")/.." || exit 1
 root=$(pwd)
@@ -14,6 +15,10 @@ source scripts/common.sh
 
 jobs=${CSMP_JOBS:-2}
 runs=${CSMP_FUZZ_RUNS:-1000000}
+# libFuzzer mutates inputs up to the largest seed (6.5 KB thesis decks): with those, fuzz_parse
+# ran 55 exec/s against 615/s for the CI's run whose seeds are under 1 KB. Longer seeds are
+# read truncated to this length; the defects found so far were all in inputs under 1 KB.
+max_len=${CSMP_FUZZ_MAX_LEN:-2048}
 dir=${CSMP_BUILD_DIR:-build}-fuzz
 
 # Leak checking needs ptrace, which some containers forbid: as test.sh, only where it works.
@@ -48,7 +53,8 @@ fuzz_one() {
   [[ -d tests/fuzz/corpus ]] && cp -R tests/fuzz/corpus/. "$corpus/"
   for f in "${seeds[@]}"; do [[ -f "$f" ]] && cp "$f" "$corpus/$(echo "$f" | tr / _)"; done
   echo "fuzz-long: $name, $runs executions (log: $dir/$name.log)" >&2
-  "$dir/$name" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -entropic=0 -print_final_stats=1 \
+  "$dir/$name" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -entropic=0 -max_len="$max_len" \
+    -print_final_stats=1 \
     -artifact_prefix="$dir/$name-" "$corpus" > "$dir/$name.log" 2>&1
   local status=$?
   grep -E '^stat::|ERROR|SUMMARY' "$dir/$name.log" | sed "s/^/$name: /" >&2
