@@ -9,6 +9,9 @@
 #include <map>
 #include <set>
 #include <span>
+#include <string>
+#include <unordered_map>
+#include <utility>
 
 #include "eval/program.hpp"
 
@@ -52,6 +55,7 @@ class Compiler {
                      std::string what);
   void EmitSegment(Block& block, const std::vector<sema::Equation>& eqs);
   void EmitProcedure(Block& block, const sema::ProceduralBlock& pb);
+  void EmitProcedureCode(Block& block, const sema::ProceduralBlock& pb);
   void EmitJump(Opcode op, int32_t tested, int target_statement);
   void EmitDo(const sema::ProcStatement& st, size_t index);
   void EmitCallStatement(const sema::ProcStatement& st);
@@ -62,8 +66,18 @@ class Compiler {
   /// A sorted equation: an ordinary statement, or an implicit loop.
   void EmitEquation(Block& block, const sema::Equation& eq);
   void EmitImplicit(Block& block, const sema::Equation& eq);
+  void EmitLoop(Block& block, const sema::Equation& eq);
   /// The input of every DELAY that closes a loop, recorded at the end of DYNAMIC.
   void EmitDelayRecords();
+
+  // --- pure calls computed once (docs/performance.md, "Common pure calls")
+  /// The key of a shareable expression (a pure call, or x**y through pow) whose operands
+  /// are names, numbers and arithmetic; false for anything else. `reads` gets its names.
+  bool ShareKey(const Expr& e, std::string& key, std::vector<sema::SymbolId>* reads) const;
+  void CountShared(const Expr& e);
+  int32_t EmitShared(const Expr& e, int32_t dst);
+  void Forget(std::span<const sema::SymbolId> written);
+  void ForgetAll();
 
   const sema::Model& model_;
   Program prog_;
@@ -89,6 +103,12 @@ class Compiler {
   int32_t unit_ = -1;
   std::vector<std::pair<size_t, int>> patches_;  // instruction, statement index
   std::vector<int32_t> do_counts_;               // per statement: a kDo's trip-count slot
+  // Shared pure calls of DYNAMIC: how often each key occurs there, the slot holding the
+  // value of those computed so far in this evaluation, and per name the keys reading it.
+  bool sharing_ = false;
+  std::unordered_map<std::string, int> share_count_;
+  std::unordered_map<std::string, int32_t> shared_;
+  std::unordered_map<sema::SymbolId, std::vector<std::string>> shared_readers_;
 };
 
 int32_t Compiler::SwitchIndex(Opcode op, SourceLoc loc) {
@@ -360,6 +380,141 @@ int32_t Compiler::EmitCall(const Expr& e, int32_t dst) {
   }
 }
 
+// --- pure calls computed once
+//
+// A model often calls the same function on the same arguments in several statements (a
+// ship's SIN(PSI) and COS(PSI) in both position rates). Within DYNAMIC such a call is
+// computed once per evaluation into a slot of its own and read from there afterwards, as
+// long as none of its names has been assigned since: the value is the same double, so
+// results do not change. Procedural code, implicit loops and FORTRAN calls (which may
+// assign anything, or run more than once) end every sharing.
+
+bool IsPureBuiltin(Builtin b) {
+  switch (b) {
+    case Builtin::kSqrt:
+    case Builtin::kExp:
+    case Builtin::kAlog:
+    case Builtin::kAlog10:
+    case Builtin::kSin:
+    case Builtin::kCos:
+    case Builtin::kTan:
+    case Builtin::kAtan:
+    case Builtin::kSinh:
+    case Builtin::kCosh:
+    case Builtin::kTanh:
+    case Builtin::kAtan2:
+      return true;
+    default:
+      return false;
+  }
+}
+
+/// x**y computed by pow (not the repeated multiplication of a small integer power).
+bool IsPowCall(const Expr& e) {
+  if (e.kind != ExprKind::kBinary || e.op != Op::kPow) return false;
+  const Expr& n = e.args[1];
+  return !(n.kind == ExprKind::kNumber && n.number == std::floor(n.number) &&
+           std::fabs(n.number) <= 64);
+}
+
+bool Shareable(const Expr& e) {
+  return (e.kind == ExprKind::kCall && IsPureBuiltin(e.builtin)) || IsPowCall(e);
+}
+
+bool Compiler::ShareKey(const Expr& e, std::string& key, std::vector<sema::SymbolId>* reads) const {
+  switch (e.kind) {
+    case ExprKind::kNumber: {
+      uint64_t bits;
+      __builtin_memcpy(&bits, &e.number, sizeof bits);
+      key += '#';
+      key += std::to_string(bits);
+      return true;
+    }
+    case ExprKind::kSymbol:
+      key += '$';
+      key += std::to_string(e.symbol);
+      if (reads) reads->push_back(e.symbol);
+      return true;
+    case ExprKind::kUnary:
+      if (e.op != Op::kNeg) return false;
+      key += '-';
+      return ShareKey(e.args[0], key, reads);
+    case ExprKind::kBinary:
+      // Arithmetic only: a comparison is a switch of its own, an INTEGER division can fault.
+      if (e.op != Op::kAdd && e.op != Op::kSub && e.op != Op::kMul && e.op != Op::kPow &&
+          !(e.op == Op::kDiv && !e.integer))
+        return false;
+      key += '(';
+      key += std::to_string(static_cast<int>(e.op));
+      if (!ShareKey(e.args[0], key, reads)) return false;
+      key += ',';
+      if (!ShareKey(e.args[1], key, reads)) return false;
+      key += ')';
+      return true;
+    case ExprKind::kCall:
+      if (!IsPureBuiltin(e.builtin)) return false;
+      key += 'f';
+      key += std::to_string(static_cast<int>(e.builtin));
+      key += '(';
+      for (const Expr& a : e.args) {
+        if (!ShareKey(a, key, reads)) return false;
+        key += ',';
+      }
+      key += ')';
+      return true;
+    default:
+      return false;
+  }
+}
+
+void Compiler::CountShared(const Expr& e) {
+  if (Shareable(e)) {
+    std::string key;
+    if (ShareKey(e, key, nullptr)) ++share_count_[key];
+  }
+  for (const Expr& a : e.args) CountShared(a);
+}
+
+int32_t Compiler::EmitShared(const Expr& e, int32_t dst) {
+  std::string key;
+  std::vector<sema::SymbolId> reads;
+  if (!ShareKey(e, key, &reads)) return -1;
+  auto count = share_count_.find(key);
+  if (count == share_count_.end() || count->second < 2) return -1;
+  int32_t slot;
+  if (auto it = shared_.find(key); it != shared_.end()) {
+    slot = it->second;
+  } else {
+    slot = next_slot_++;
+    if (e.kind == ExprKind::kCall) {
+      EmitCall(e, slot);
+    } else {
+      const int32_t a = Emit(e.args[0], -1);
+      const int32_t b = Emit(e.args[1], -1);
+      block_->code.push_back({Opcode::kPow, slot, a, b});
+    }
+    shared_.emplace(key, slot);
+    for (sema::SymbolId r : reads) shared_readers_[r].push_back(key);
+  }
+  if (dst < 0) return slot;
+  block_->code.push_back({Opcode::kMov, dst, slot, 0});
+  return dst;
+}
+
+void Compiler::Forget(std::span<const sema::SymbolId> written) {
+  for (sema::SymbolId w : written) {
+    auto it = shared_readers_.find(w);
+    if (it == shared_readers_.end()) continue;
+    for (const std::string& key : it->second) shared_.erase(key);
+    shared_readers_.erase(it);
+  }
+}
+
+void Compiler::ForgetAll() {
+  shared_.clear();
+  shared_readers_.clear();
+}
+
 int32_t Compiler::EmitUserCall(const Expr& e, int32_t dst) {
   const auto& sizes = model_.subprograms[e.subprogram].array_sizes;
   const auto symbols = static_cast<size_t>(model_.symbols.size());
@@ -384,6 +539,7 @@ int32_t Compiler::EmitUserCall(const Expr& e, int32_t dst) {
   if (dst < 0) dst = Temp();
   block_->code.push_back(
       {Opcode::kCallUser, dst, static_cast<int32_t>(block_->calls.size() - 1), 0});
+  ForgetAll();  // it may assign its arguments and COMMON
   return dst;
 }
 
@@ -426,6 +582,9 @@ int32_t Compiler::Emit(const Expr& e, int32_t dst) {
     block_->code.push_back({op, dst, a, b});
     return dst;
   };
+  if (sharing_ && Shareable(e)) {
+    if (int32_t shared = EmitShared(e, dst); shared >= 0) return shared;
+  }
   switch (e.kind) {
     case ExprKind::kNumber: {
       int32_t c = Constant(e.number);
@@ -481,6 +640,15 @@ void Compiler::EmitEquation(Block& block, const sema::Equation& eq) {
 // one and jumps back to the first statement. The state slots follow the temporaries'
 // rule of fixed slots: [count, last y, last g, solution, loop index, body pc].
 void Compiler::EmitImplicit(Block& block, const sema::Equation& eq) {
+  // The loop's statements run again with each new Y: nothing is shared into or out of it.
+  const bool sharing = std::exchange(sharing_, false);
+  ForgetAll();
+  EmitLoop(block, eq);
+  ForgetAll();
+  sharing_ = sharing;
+}
+
+void Compiler::EmitLoop(Block& block, const sema::Equation& eq) {
   const sema::ImplicitLoop& loop = model_.implicit_loops[static_cast<size_t>(eq.implicit)];
   const std::string name = "'" + model_.symbols[loop.output].name + "'";
   const int32_t state = next_slot_;
@@ -526,6 +694,7 @@ void Compiler::EmitStatement(Block& block, const Expr& value, int32_t target, bo
   }
   max_temps_ = std::max(max_temps_, temps_used_);
   block.marks.push_back({block.code.size(), target, loc, std::move(what)});
+  Forget(std::span(&target, 1));
 }
 
 void Compiler::EmitSegment(Block& block, const std::vector<sema::Equation>& eqs) {
@@ -599,6 +768,15 @@ void Compiler::EmitStore(const sema::ProcStatement& st) {
 }
 
 void Compiler::EmitProcedure(Block& block, const sema::ProceduralBlock& pb) {
+  // Procedural code may assign a name several times and jump: nothing is shared with it.
+  const bool sharing = std::exchange(sharing_, false);
+  ForgetAll();
+  EmitProcedureCode(block, pb);
+  ForgetAll();
+  sharing_ = sharing;
+}
+
+void Compiler::EmitProcedureCode(Block& block, const sema::ProceduralBlock& pb) {
   using Kind = sema::ProcStatement::Kind;
   block_ = &block;
   unit_ = static_cast<int32_t>(block.jump_units.size());
@@ -721,6 +899,10 @@ Program Compiler::Run() {
                   "initial condition of " + quoted(in.state));
     prog_.state_slots.push_back(in.state);
   }
+  for (const auto& eq : model_.dynamic)
+    if (eq.procedure < 0 && eq.implicit < 0) CountShared(eq.value);
+  for (const auto& in : model_.integrators) CountShared(in.rate);
+  sharing_ = true;
   EmitSegment(prog_.dynamic, model_.dynamic);
   for (const auto& in : model_.integrators) {
     int32_t rate = next_slot_++;
@@ -730,6 +912,8 @@ Program Compiler::Run() {
   }
   rate_state_ = -1;
   EmitDelayRecords();
+  sharing_ = false;
+  ForgetAll();
   // Switching times that are run constants become breakpoints, computed once per run.
   std::vector<const Expr*> args = switch_args_;
   for (const Expr* arg : args) {

@@ -110,6 +110,65 @@ TEST(EvalProgram, PowersWithIntegerAndRealExponents) {
   EXPECT_DOUBLE_EQ(s[z], -8.0);
 }
 
+size_t CountOps(const Block& block, Opcode op) {
+  size_t n = 0;
+  for (const Instr& in : block.code) n += in.op == op;
+  return n;
+}
+
+TEST(EvalProgram, APureCallOnTheSameArgumentsIsComputedOncePerEvaluation) {
+  ModelBuilder b;
+  b.Add("TIME", sema::SymbolKind::kSystem);
+  auto psi = b.Add("PSI", sema::SymbolKind::kData);
+  auto u = b.Add("U", sema::SymbolKind::kData);
+  auto xd = b.Add("XDOT", sema::SymbolKind::kComputed);
+  auto yd = b.Add("YDOT", sema::SymbolKind::kComputed);
+  auto w = b.Add("W", sema::SymbolKind::kComputed);
+  auto z = b.Add("Z", sema::SymbolKind::kComputed);
+  auto sin2 = [&] { return Call(Builtin::kSin, {Bin(Op::kMul, Num(2), Sym(psi))}); };
+  // XDOT = U*COS(2*PSI) - SIN(2*PSI); YDOT = U*SIN(2*PSI) + COS(2*PSI);
+  // W = U**1.5; Z = U**1.5 + SIN(2*PSI): with PSI = 0.25, U = 4 (U**1.5 = 8):
+  // c = cos(0.5) = 0.8775825618903728, s = sin(0.5) = 0.479425538604203.
+  b.Dynamic(xd, Bin(Op::kSub,
+                    Bin(Op::kMul, Sym(u), Call(Builtin::kCos, {Bin(Op::kMul, Num(2), Sym(psi))})),
+                    sin2()));
+  b.Dynamic(yd, Bin(Op::kAdd, Bin(Op::kMul, Sym(u), sin2()),
+                    Call(Builtin::kCos, {Bin(Op::kMul, Num(2), Sym(psi))})));
+  b.Dynamic(w, Bin(Op::kPow, Sym(u), Num(1.5)));
+  b.Dynamic(z, Bin(Op::kAdd, Bin(Op::kPow, Sym(u), Num(1.5)), sin2()));
+  Program p = Compile(b.m);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kSin), 1u);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kCos), 1u);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kPow), 1u);
+  auto s = RunDynamic(b.m, p, {{psi, 0.25}, {u, 4}});
+  EXPECT_DOUBLE_EQ(s[xd], 4 * 0.8775825618903728 - 0.479425538604203);
+  EXPECT_DOUBLE_EQ(s[yd], 4 * 0.479425538604203 + 0.8775825618903728);
+  EXPECT_DOUBLE_EQ(s[w], 8.0);
+  EXPECT_DOUBLE_EQ(s[z], 8.0 + 0.479425538604203);
+  // A second evaluation with other data computes the shared values afresh.
+  s = RunDynamic(b.m, p, {{psi, 0.0}, {u, 1}});
+  EXPECT_DOUBLE_EQ(s[xd], 1.0);
+  EXPECT_DOUBLE_EQ(s[z], 1.0);
+}
+
+TEST(EvalProgram, APureCallIsNotSharedAcrossAnAssignmentOfItsArgument) {
+  ModelBuilder b;
+  b.Add("TIME", sema::SymbolKind::kSystem);
+  auto x = b.Add("X", sema::SymbolKind::kComputed);
+  auto d1 = b.Add("D1", sema::SymbolKind::kComputed);
+  auto d2 = b.Add("D2", sema::SymbolKind::kComputed);
+  // In deck order (as a NOSORT stretch would be): X = 0.5; D1 = EXP(X); X = 2; D2 = EXP(X).
+  b.Dynamic(x, Num(0.5));
+  b.Dynamic(d1, Call(Builtin::kExp, {Sym(x)}));
+  b.Dynamic(x, Num(2.0));
+  b.Dynamic(d2, Call(Builtin::kExp, {Sym(x)}));
+  Program p = Compile(b.m);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kExp), 2u);
+  auto s = RunDynamic(b.m, p, {});
+  EXPECT_DOUBLE_EQ(s[d1], 1.6487212707001282);  // e**0.5
+  EXPECT_DOUBLE_EQ(s[d2], 7.38905609893065);    // e**2
+}
+
 TEST(EvalProgram, IntegerArithmeticTruncatesTowardZero) {
   ModelBuilder b;
   b.Add("TIME", sema::SymbolKind::kSystem);
