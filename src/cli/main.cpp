@@ -22,6 +22,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/listing.hpp"
 #include "cli/merge_command.hpp"
+#include "cli/native_option.hpp"
 #include "cli/output_file.hpp"
 #include "cli/overrides.hpp"
 #include "cli/plot_command.hpp"
@@ -248,6 +249,9 @@ int Run(const CommonArgs& common, const RunArgs& args) {
   Executable compiled = Compile(*model, library.get(), options);
   const eval::Program& program = compiled.program;
   if (args.dump_program) std::cerr << eval::Disassemble(program, *model);
+  std::unique_ptr<native::Code> native_code;
+  if (args.native)
+    native_code = UseNativeCode(compiled.program, options.s360, args.stats, std::cerr);
 
   InstallInterruptHandlers(&std::cout);
   OutputFile file;
@@ -496,6 +500,9 @@ int Main(int argc, char** argv) {
                     "the largest disagreement)");
   run_cmd->add_flag("--stats", run.stats, "print solver statistics per run on stderr");
   run_cmd->add_flag("--dump-program", run.dump_program, "print the compiled program on stderr");
+  run_cmd->add_flag("--native", run.native,
+                    "run DYNAMIC as machine code made by the system's C compiler (CSMP_CC, else "
+                    "cc), cached in CSMP_CACHE_DIR, else ~/.cache/csmp; same results");
   run_cmd->add_flag("--listing", run.listing,
                     "print the translator listing (deck echo, output variable sequence) first");
   run_cmd->add_option("--prepare", run.prepare,

@@ -39,6 +39,7 @@ struct RunArgs {
   bool jacobian_check = false;
   bool stats = false;
   bool dump_program = false;
+  bool native = false;  ///< --native: DYNAMIC as machine code
   bool listing = false;
   std::string prepare;  ///< --prepare FILE
   PlotArgs plot;        ///< --plot DIR, --xy, --gnuplot

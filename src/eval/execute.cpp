@@ -31,6 +31,7 @@ void Execute(const Block& block, double* slots, Runtime* rt) {
   // instantiation of the loop in its own translation unit (docs/compat.md).
   if (rt != nullptr && rt->s360) [[unlikely]]
     return ExecuteS360(block, slots, rt);
+  if (block.native != nullptr) return block.native(slots);
   ExecuteWith<IeeeArith>(block, slots, rt);
 }
 

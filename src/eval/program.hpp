@@ -86,8 +86,14 @@ class WriteSink {
   virtual void Write(int32_t format, std::span<const fortran::IoValue> values) = 0;
 };
 
+/// A block compiled to machine code (native/native.hpp): the same writes to the slots.
+using NativeFn = void (*)(double* slots);
+
 struct Block {
   std::vector<Instr> code;
+  /// When set, Execute runs this instead of `code` (IEEE arithmetic only; everything else,
+  /// locating a bad value and the tangents, still interprets `code`).
+  NativeFn native = nullptr;
   std::vector<StatementMark> marks;
   std::vector<UserCall> calls;       ///< operands of kCallUser
   std::vector<JumpUnit> jump_units;  ///< procedural blocks; empty: straight-line code

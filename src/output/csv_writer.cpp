@@ -2,6 +2,7 @@
 // "run,<varied...>,TIME,<columns...>", one per output time, with every number
 // in its shortest round-trip form. Runs whose header would differ start a new
 // header block after a blank line (docs/output.md).
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <iterator>
@@ -36,7 +37,9 @@ void AppendCsvField(Buffer& b, std::string_view field) {
 
 // fmt's "{}" is the shortest string that reads back as the same double
 // (Dragonbox); NaN and infinities come out as nan, inf, -inf.
-void AppendNumber(Buffer& b, double v) { fmt::format_to(std::back_inserter(b), "{}", v); }
+// Written straight into the buffer with the format compiled: a number is most of what a
+// CSV row costs (a third of a small deck's run went to the generic path).
+void AppendNumber(Buffer& b, double v) { fmt::format_to(fmt::appender(b), FMT_COMPILE("{}"), v); }
 
 class CsvWriter final : public Observer {
  public:
@@ -57,7 +60,7 @@ class CsvWriter final : public Observer {
       buf_.push_back('\n');
     }
     prefix_.clear();
-    fmt::format_to(std::back_inserter(prefix_), "{}", run.index);
+    fmt::format_to(fmt::appender(prefix_), "{}", run.index);
     for (const auto& kv : run.varied) {
       prefix_.push_back(',');
       AppendNumber(prefix_, kv.second);

@@ -1,0 +1,236 @@
+// C source for a compiled block: one C statement per instruction, in the interpreter's
+// order, on the same slot array. Only straight-line arithmetic and the pure library
+// functions are covered; a block with anything else (a switch, a memory block, a table,
+// a FORTRAN call, procedural jumps) stays interpreted as a whole.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+#include "native/native.hpp"
+
+namespace csmp::native {
+
+namespace {
+
+using eval::Instr;
+using eval::Opcode;
+
+/// Instructions per C function: GCC's time and memory grow faster than linearly in the size
+/// of one function, so a block of a large model is cut into parts called in sequence, kept
+/// out of line (inlined back into one function they cost as much as none). On 9000
+/// instructions (GCC 12, -O2): one function 14.7 s and 394 MB, parts of 500 8.1 s, of 100
+/// 4.2 s and 144 MB.
+constexpr size_t kPart = 100;
+
+const char* Function(Opcode op) {
+  switch (op) {
+    case Opcode::kPow:
+      return "pow";
+    case Opcode::kPowI:
+      return "csmp_powi";
+    case Opcode::kTrunc:
+      return "trunc";
+    case Opcode::kSqrt:
+      return "sqrt";
+    case Opcode::kExp:
+      return "exp";
+    case Opcode::kLog:
+      return "log";
+    case Opcode::kLog10:
+      return "log10";
+    case Opcode::kSin:
+      return "sin";
+    case Opcode::kCos:
+      return "cos";
+    case Opcode::kTan:
+      return "tan";
+    case Opcode::kAtan:
+      return "atan";
+    case Opcode::kAtan2:
+      return "atan2";
+    case Opcode::kSinh:
+      return "sinh";
+    case Opcode::kCosh:
+      return "cosh";
+    case Opcode::kTanh:
+      return "tanh";
+    default:
+      return nullptr;
+  }
+}
+
+bool Binary(Opcode op) { return op == Opcode::kPow || op == Opcode::kPowI || op == Opcode::kAtan2; }
+
+/// Appends the C statement of `in`; false when the instruction is not covered.
+bool Statement(const Instr& in, std::string& out) {
+  if (in.m >= 0) return false;  // a switch of DYNAMIC: its mode is the runtime's
+  const int d = in.dst, a = in.a, b = in.b;
+  auto arith = [&](char op) {
+    fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] {} s[{}];\n", d, a, op, b);
+  };
+  switch (in.op) {
+    case Opcode::kMov:
+      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}];\n", d, a);
+      return true;
+    case Opcode::kAdd:
+      arith('+');
+      return true;
+    case Opcode::kSub:
+      arith('-');
+      return true;
+    case Opcode::kMul:
+      arith('*');
+      return true;
+    case Opcode::kDiv:
+      arith('/');
+      return true;
+    case Opcode::kNeg:
+      fmt::format_to(std::back_inserter(out), "  s[{}] = -s[{}];\n", d, a);
+      return true;
+    case Opcode::kEq:
+    case Opcode::kNe:
+      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] {} s[{}] ? 1.0 : 0.0;\n", d, a,
+                     in.op == Opcode::kEq ? "==" : "!=", b);
+      return true;
+    case Opcode::kAnd:
+    case Opcode::kOr:
+      fmt::format_to(std::back_inserter(out), "  s[{}] = (s[{}] != 0 {} s[{}] != 0) ? 1.0 : 0.0;\n",
+                     d, a, in.op == Opcode::kAnd ? "&&" : "||", b);
+      return true;
+    case Opcode::kNot:
+      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] == 0 ? 1.0 : 0.0;\n", d, a);
+      return true;
+    case Opcode::kMax:
+    case Opcode::kMin: {
+      const char* f = in.op == Opcode::kMax ? "fmax" : "fmin";
+      fmt::format_to(std::back_inserter(out), "  {{ double m = s[{}];", a);
+      for (int i = 1; i < b; ++i)
+        fmt::format_to(std::back_inserter(out), " m = {}(m, s[{}]);", f, a + i);
+      fmt::format_to(std::back_inserter(out), " s[{}] = m; }}\n", d);
+      return true;
+    }
+    case Opcode::kDim:
+      fmt::format_to(std::back_inserter(out),
+                     "  {{ const double x = s[{}], y = s[{}]; s[{}] = x > y ? x - y : 0.0; }}\n", a,
+                     b, d);
+      return true;
+    case Opcode::kMod:
+      fmt::format_to(std::back_inserter(out),
+                     "  {{ const double x = s[{}], y = s[{}]; s[{}] = x - trunc(x / y) * y; }}\n",
+                     a, b, d);
+      return true;
+    default:
+      break;
+  }
+  const char* f = Function(in.op);
+  if (f == nullptr) return false;
+  if (Binary(in.op))
+    fmt::format_to(std::back_inserter(out), "  s[{}] = {}(s[{}], s[{}]);\n", d, f, a, b);
+  else
+    fmt::format_to(std::back_inserter(out), "  s[{}] = {}(s[{}]);\n", d, f, a);
+  return true;
+}
+
+// The interpreter's PowInt (eval/execute_impl.hpp) for IEEE arithmetic, operation for
+// operation: x**n by squaring, 1/x**|n| for a negative n.
+constexpr const char* kPrologue = R"(#include <math.h>
+static double csmp_powi(double x, double n_real) {
+  long n = (long)n_real;
+  int negative = n < 0;
+  unsigned long k = (unsigned long)(negative ? -n : n);
+  double result = 1.0;
+  while (k) {
+    if (k & 1) result = result * x;
+    x = x * x;
+    k >>= 1;
+  }
+  return negative ? 1.0 / result : result;
+}
+)";
+
+/// What the deck wrote that an instruction comes from, for the note that says why a
+/// block stays interpreted.
+std::string Describe(const Instr& in) {
+  switch (in.op) {
+    case Opcode::kCallUser:
+      return "a FORTRAN function";
+    case Opcode::kImplStart:
+    case Opcode::kImplTest:
+      return "an implicit loop (IMPL)";
+    case Opcode::kLoad:
+    case Opcode::kStore:
+      return "an array element with a computed subscript";
+    case Opcode::kDelayPast:
+    case Opcode::kDelayRecord:
+      return "DELAY";
+    case Opcode::kIDiv:
+      return "an INTEGER division";
+    case Opcode::kLt:
+    case Opcode::kLe:
+    case Opcode::kGt:
+    case Opcode::kGe:
+      return "a comparison (a switch of DYNAMIC)";
+    case Opcode::kBAnd:
+      return "AND";
+    case Opcode::kBIor:
+      return "IOR";
+    case Opcode::kBNand:
+      return "NAND";
+    case Opcode::kBNor:
+      return "NOR";
+    case Opcode::kBEor:
+      return "EOR";
+    case Opcode::kBNot:
+      return "NOT";
+    case Opcode::kBEquiv:
+      return "EQUIV";
+    case Opcode::kMax:
+      return "AMAX1";
+    case Opcode::kMin:
+      return "AMIN1";
+    default:
+      break;
+  }
+  std::string name = eval::OpcodeName(in.op);
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+}  // namespace
+
+std::optional<std::string> GenerateC(const eval::Block& block, std::string& why) {
+  if (!block.jump_units.empty()) {
+    why = "it has procedural code (a PROCEDURE or NOSORT section)";
+    return std::nullopt;
+  }
+  std::string out =
+      fmt::format("/* csmp: native code of a block of {} instructions */\n", block.code.size());
+  out += kPrologue;
+  size_t parts = 0;
+  for (size_t pc = 0; pc < block.code.size(); ++pc) {
+    if (pc % kPart == 0) {
+      if (pc > 0) out += "}\n";
+      fmt::format_to(std::back_inserter(out),
+                     "__attribute__((noinline)) static void csmp_part{}(double* s) {{\n", parts++);
+    }
+    if (!Statement(block.code[pc], out)) {
+      auto mark =
+          std::lower_bound(block.marks.begin(), block.marks.end(), pc + 1,
+                           [](const eval::StatementMark& m, size_t v) { return m.end < v; });
+      why = "it uses " + Describe(block.code[pc]);
+      if (mark != block.marks.end())
+        why += fmt::format(" (in {}, line {})", mark->what, mark->loc.line);
+      return std::nullopt;
+    }
+  }
+  if (parts > 0) out += "}\n";
+  out += "void csmp_block(double* s) {\n";
+  for (size_t i = 0; i < parts; ++i)
+    fmt::format_to(std::back_inserter(out), "  csmp_part{}(s);\n", i);
+  out += "}\n";
+  return out;
+}
+
+}  // namespace csmp::native

@@ -1,0 +1,93 @@
+// End to end: `csmp run --native` prints what the interpreter prints, byte for byte, on
+// decks whose values are checked elsewhere against analytic solutions and published
+// tables (the thesis, five CSTRs, the oscillator, FINISH, reruns, a failing run); a deck
+// it does not cover runs interpreted after a note; the second run uses the cache.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "cli_support.hpp"
+
+namespace csmp::testing {
+namespace {
+
+class Native : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cache_ = ::testing::TempDir() + "csmp-native-cache-" + std::to_string(::getpid());
+    std::filesystem::remove_all(cache_);
+    ::setenv("CSMP_CACHE_DIR", cache_.c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("CSMP_CACHE_DIR");
+    std::filesystem::remove_all(cache_);
+  }
+  std::string cache_;
+};
+
+TEST_F(Native, PrintsWhatTheInterpreterPrints) {
+  for (std::string deck : {"models/thesis/program1.csmp", "tests/golden/five_cstrs.csmp",
+                           "tests/golden/oscillator.csmp", "tests/golden/finish_fall.csmp",
+                           "tests/golden/reruns.csmp", "tests/golden/heat_chain.csmp",
+                           "tests/golden/fails.csmp", "tests/golden/trial_domain.csmp"}) {
+    for (std::string format : {"table", "csv"}) {
+      Outcome interpreted = RunCsmp("run --format " + format + " " + deck);
+      Outcome native = RunCsmp("run --native --format " + format + " " + deck);
+      EXPECT_EQ(native.exit_code, interpreted.exit_code) << deck;
+      EXPECT_EQ(native.out, interpreted.out) << deck << " " << format;
+      EXPECT_EQ(native.err, interpreted.err) << deck;
+    }
+  }
+}
+
+TEST_F(Native, EveryMethodGivesTheInterpretersNumbers) {
+  for (std::string method : {"RKS", "RKSDP", "MILNE", "STIFF", "RKSFX", "SIMP", "TRAPZ", "RECT"}) {
+    Outcome interpreted =
+        RunCsmp("run --format csv --method " + method + " tests/golden/trial_domain.csmp");
+    Outcome native =
+        RunCsmp("run --native --format csv --method " + method + " tests/golden/trial_domain.csmp");
+    EXPECT_EQ(interpreted.exit_code, 0) << method << interpreted.err;
+    EXPECT_EQ(native.exit_code, 0) << method << native.err;
+    EXPECT_EQ(native.out, interpreted.out) << method;
+  }
+}
+
+TEST_F(Native, ADeckItDoesNotCoverRunsInterpretedAfterANote) {
+  Outcome interpreted = RunCsmp("run --format csv tests/golden/switch_blocks.csmp");
+  Outcome native = RunCsmp("run --native --format csv tests/golden/switch_blocks.csmp");
+  EXPECT_EQ(native.exit_code, 0);
+  EXPECT_EQ(native.out, interpreted.out);
+  EXPECT_EQ(native.err,
+            "csmp: note: --native: DYNAMIC is interpreted: it uses LIMIT (in 'L', "
+            "line 5)\n" +
+                interpreted.err);
+  Outcome hex = RunCsmp("run --native --compat 360 --format csv tests/golden/decay.csmp");
+  EXPECT_NE(hex.err.find("csmp: note: --native: DYNAMIC is interpreted: --compat 360 computes "
+                         "in System/360 arithmetic\n"),
+            std::string::npos)
+      << hex.err;
+}
+
+TEST_F(Native, TheSecondRunTakesTheCodeFromTheCache) {
+  Outcome first = RunCsmp("run --native --stats --format csv tests/golden/decay.csmp");
+  Outcome second = RunCsmp("run --native --stats --format csv tests/golden/decay.csmp");
+  EXPECT_NE(first.err.find(".so (compiled in "), std::string::npos) << first.err;
+  EXPECT_NE(second.err.find(".so (from the cache)"), std::string::npos) << second.err;
+  EXPECT_EQ(first.out, second.out);
+  // A compiler that is not there does not matter once the code is made: the cache is
+  // keyed by the compiler's name, so another name compiles again, and says it cannot.
+  ::setenv("CSMP_CC", "/nonexistent/cc", 1);
+  Outcome missing = RunCsmp("run --native --format csv tests/golden/decay.csmp");
+  ::unsetenv("CSMP_CC");
+  EXPECT_EQ(missing.exit_code, 0);
+  EXPECT_EQ(missing.out, first.out);
+  EXPECT_NE(missing.err.find("csmp: note: --native: DYNAMIC is interpreted: cannot run the C "
+                             "compiler '/nonexistent/cc'"),
+            std::string::npos)
+      << missing.err;
+}
+
+}  // namespace
+}  // namespace csmp::testing

@@ -1,0 +1,217 @@
+// Native code (native/native.hpp): a block compiled by the system's C compiler gives the
+// values worked out by hand, and the interpreter's bit for bit; what it does not cover is
+// named; the cache is used on the second load and a failing compiler leaves nothing.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "eval/program.hpp"
+#include "native/native.hpp"
+
+namespace csmp::native {
+namespace {
+
+namespace fs = std::filesystem;
+using sema::Builtin;
+using sema::Expr;
+using sema::ExprKind;
+using sema::Op;
+
+Expr Num(double v) {
+  Expr e;
+  e.kind = ExprKind::kNumber;
+  e.number = v;
+  return e;
+}
+Expr Sym(sema::SymbolId id) {
+  Expr e;
+  e.kind = ExprKind::kSymbol;
+  e.symbol = id;
+  return e;
+}
+Expr Bin(Op op, Expr a, Expr b) {
+  Expr e;
+  e.kind = ExprKind::kBinary;
+  e.op = op;
+  e.args = {std::move(a), std::move(b)};
+  return e;
+}
+Expr Call(Builtin b, std::vector<Expr> args) {
+  Expr e;
+  e.kind = ExprKind::kCall;
+  e.builtin = b;
+  e.args = std::move(args);
+  return e;
+}
+
+struct ModelBuilder {
+  sema::Model m;
+  sema::SymbolId Add(const std::string& name, sema::SymbolKind kind) {
+    sema::Symbol s;
+    s.name = name;
+    s.kind = kind;
+    m.symbols.push_back(s);
+    return static_cast<sema::SymbolId>(m.symbols.size() - 1);
+  }
+  void Dynamic(sema::SymbolId target, Expr value) {
+    sema::Equation eq{target, value, {}};
+    eq.loc.line = static_cast<int>(m.dynamic.size()) + 1;
+    m.dynamic.push_back(eq);
+  }
+};
+
+/// A fresh, empty cache directory for one test.
+std::string TempCache(const std::string& name) {
+  fs::path dir =
+      fs::temp_directory_path() / ("csmp-native-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+std::vector<std::string> Files(const std::string& dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(dir, ec)) names.push_back(f.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Every operation the C code covers, on inputs A, B, C.
+struct Covered {
+  ModelBuilder b;
+  sema::SymbolId a, bb, c;
+  std::vector<sema::SymbolId> out;
+  Covered() {
+    b.Add("TIME", sema::SymbolKind::kSystem);
+    a = b.Add("A", sema::SymbolKind::kData);
+    bb = b.Add("B", sema::SymbolKind::kData);
+    c = b.Add("C", sema::SymbolKind::kData);
+    auto put = [&](Expr e) {
+      auto id = b.Add("X" + std::to_string(out.size()), sema::SymbolKind::kComputed);
+      b.Dynamic(id, std::move(e));
+      out.push_back(id);
+    };
+    put(Bin(Op::kAdd, Bin(Op::kMul, Sym(a), Sym(bb)), Bin(Op::kDiv, Sym(c), Sym(bb))));
+    put(Bin(Op::kSub, Sym(a), Sym(c)));
+    put(Bin(Op::kPow, Sym(a), Num(-3)));  // by squaring
+    put(Bin(Op::kPow, Sym(bb), Num(0.7)));
+    put(Bin(Op::kPow, Sym(c), Sym(a)));
+    put(Bin(Op::kEq, Sym(a), Sym(bb)));
+    put(Bin(Op::kAnd, Sym(a), Sym(c)));
+    for (Builtin f : {Builtin::kSqrt, Builtin::kExp, Builtin::kAlog, Builtin::kAlog10,
+                      Builtin::kSin, Builtin::kCos, Builtin::kTan, Builtin::kAtan, Builtin::kSinh,
+                      Builtin::kCosh, Builtin::kTanh, Builtin::kAint})
+      put(Call(f, {Sym(c)}));
+    put(Call(Builtin::kAtan2, {Sym(a), Sym(c)}));
+    put(Call(Builtin::kAmax1, {Sym(a), Sym(bb), Sym(c)}));
+    put(Call(Builtin::kAmin1, {Sym(a), Sym(bb), Sym(c)}));
+    put(Call(Builtin::kAmod, {Sym(c), Sym(bb)}));
+    put(Call(Builtin::kDim, {Sym(a), Sym(bb)}));
+  }
+};
+
+std::unique_ptr<Code> Build(const eval::Program& p, const std::string& cache) {
+  std::string why;
+  std::optional<std::string> source = GenerateC(p.dynamic, why);
+  EXPECT_TRUE(source.has_value()) << why;
+  if (!source) return nullptr;
+  std::unique_ptr<Code> code = Load(*source, cache, why);
+  EXPECT_NE(code, nullptr) << why;
+  return code;
+}
+
+TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
+  Covered m;
+  eval::Program p = eval::Compile(m.b.m);
+  const std::string cache = TempCache("values");
+  std::unique_ptr<Code> code = Build(p, cache);
+  ASSERT_NE(code, nullptr);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (auto [a, b, c] : std::vector<std::array<double, 3>>{
+           {2, 3, 0.5}, {-1.5, 0.25, 4}, {0, -2, -0.3}, {1e300, 1e-300, 0}, {-7, 2, inf}}) {
+    std::vector<double> interpreted = p.initial_slots, native = p.initial_slots;
+    for (auto* s : {&interpreted, &native}) {
+      (*s)[m.a] = a;
+      (*s)[m.bb] = b;
+      (*s)[m.c] = c;
+    }
+    eval::Execute(p.dynamic, interpreted.data());
+    code->entry()(native.data());
+    for (size_t i = 0; i < native.size(); ++i)
+      EXPECT_TRUE(SameBits(native[i], interpreted[i]) ||
+                  (std::isnan(native[i]) && std::isnan(interpreted[i])))
+          << "slot " << i << " at A=" << a << " B=" << b << " C=" << c << ": " << native[i]
+          << " vs " << interpreted[i];
+    if (a == 2 && b == 3 && c == 0.5) {
+      EXPECT_DOUBLE_EQ(native[m.out[0]], 6 + 0.5 / 3);  // A*B + C/B
+      EXPECT_DOUBLE_EQ(native[m.out[2]], 0.125);        // 2**-3
+      EXPECT_DOUBLE_EQ(native[m.out[4]], 0.25);         // 0.5**2
+      EXPECT_DOUBLE_EQ(native[m.out.back()], 0.0);      // DIM(2, 3)
+    }
+  }
+  fs::remove_all(cache);
+}
+
+TEST(NativeCode, WhatItDoesNotCoverIsNamedWithItsStatement) {
+  ModelBuilder b;
+  b.Add("TIME", sema::SymbolKind::kSystem);
+  auto x = b.Add("X", sema::SymbolKind::kData);
+  auto y = b.Add("Y", sema::SymbolKind::kComputed);
+  auto z = b.Add("Z", sema::SymbolKind::kComputed);
+  b.Dynamic(y, Bin(Op::kMul, Sym(x), Num(2)));
+  b.Dynamic(z, Call(Builtin::kLimit, {Num(0), Num(1), Sym(y)}));  // a switch of DYNAMIC
+  eval::Program p = eval::Compile(b.m);
+  std::string why;
+  EXPECT_FALSE(GenerateC(p.dynamic, why).has_value());
+  EXPECT_EQ(why, "it uses LIMIT (in 'Z', line 2)");
+}
+
+TEST(NativeCode, TheSecondLoadComesFromTheCache) {
+  Covered m;
+  eval::Program p = eval::Compile(m.b.m);
+  const std::string cache = TempCache("cache");
+  std::unique_ptr<Code> first = Build(p, cache);
+  ASSERT_NE(first, nullptr);
+  EXPECT_FALSE(first->from_cache());
+  std::unique_ptr<Code> second = Build(p, cache);
+  ASSERT_NE(second, nullptr);
+  EXPECT_TRUE(second->from_cache());
+  EXPECT_EQ(second->path(), first->path());
+  // The object and its source, nothing half-made.
+  std::vector<std::string> files = Files(cache);
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(fs::path(files[0]).extension(), ".c");
+  EXPECT_EQ(fs::path(files[1]).extension(), ".so");
+  fs::remove_all(cache);
+}
+
+TEST(NativeCode, AFailingOrMissingCompilerIsSaidAndLeavesNothing) {
+  Covered m;
+  eval::Program p = eval::Compile(m.b.m);
+  std::string why;
+  const std::string source = *GenerateC(p.dynamic, why);
+  const std::string cache = TempCache("fails");
+  ::setenv("CSMP_CC", "false", 1);
+  EXPECT_EQ(Load(source, cache, why), nullptr);
+  EXPECT_EQ(why, "the C compiler 'false' failed");
+  ::setenv("CSMP_CC", "/nonexistent/cc", 1);
+  EXPECT_EQ(Load(source, cache, why), nullptr);
+  EXPECT_EQ(why, "cannot run the C compiler '/nonexistent/cc': No such file or directory");
+  ::unsetenv("CSMP_CC");
+  EXPECT_TRUE(Files(cache).empty());
+  fs::remove_all(cache);
+}
+
+}  // namespace
+}  // namespace csmp::native
