@@ -97,7 +97,16 @@ ratios() {
     "M4 sweep, 1000 runs (END blocks)|$csmp run $decks/m4_sweep_ends.csm --format csv|$peer sweep"
     "M2 chain-10000 as written (RKS)|$csmp run $chain --format csv|$peer chain 10000"
     "M2 chain-10000 with --method MILNE|$csmp run $chain --format csv --method MILNE|$peer chain 10000"
+    "M1 ship --native|$csmp run $decks/m1_ship.csm --format csv --native|$peer ship"
+    "M3 Van der Pol --native|$csmp run $decks/m3_vdp.csm --format csv --native|$peer vdp"
+    "M4 sweep (PARAM list) --native|$csmp run $decks/m4_sweep_list.csm --format csv --native|$peer sweep"
+    "M4 sweep (END blocks) --native|$csmp run $decks/m4_sweep_ends.csm --format csv --native|$peer sweep"
+    "M2 chain-10000 (RKS) --native|$csmp run $chain --format csv --native|$peer chain 10000"
+    "M2 chain-10000 MILNE --native|$csmp run $chain --format csv --method MILNE --native|$peer chain 10000"
   )
+  # --native rows: the code is compiled into a cache of the benchmark's own during the
+  # warm-up pair (chain-10000: about 20 s once), so the timed pairs load it from there.
+  export CSMP_CACHE_DIR="$out/native-cache"
   machine_line
   echo "runs: 1 warm-up pair + $runs timed pairs per row, alternating; whole processes, output to /dev/null"
   echo
