@@ -26,12 +26,22 @@ bool IsKinkBlock(Opcode op) {
   return op == Opcode::kAbs || op == Opcode::kLimit || op == Opcode::kDeadsp || op == Opcode::kRamp;
 }
 
+namespace {
+
+// Native code hands back the instructions it does not compute (switches, memory blocks,
+// tables, FORTRAN calls): one at a time, never a jump.
+void NativeStep(const void* block, size_t pc, double* slots, void* rt) {
+  Run<IeeeArith>(*static_cast<const Block*>(block), pc, slots, static_cast<Runtime*>(rt));
+}
+
+}  // namespace
+
 void Execute(const Block& block, double* slots, Runtime* rt) {
   // One test per block, not per instruction: the S/360 arithmetic is a separate
   // instantiation of the loop in its own translation unit (docs/compat.md).
   if (rt != nullptr && rt->s360) [[unlikely]]
     return ExecuteS360(block, slots, rt);
-  if (block.native != nullptr) return block.native(slots);
+  if (block.native != nullptr) return block.native(slots, &block, rt, NativeStep);
   ExecuteWith<IeeeArith>(block, slots, rt);
 }
 

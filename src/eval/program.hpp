@@ -86,8 +86,11 @@ class WriteSink {
   virtual void Write(int32_t format, std::span<const fortran::IoValue> values) = 0;
 };
 
+/// Runs the instruction at `pc` of `block` (a `const Block*`) as the interpreter does, with
+/// `rt` (a `Runtime*`, or null): what native code calls for what it does not compute itself.
+using NativeStepFn = void (*)(const void* block, size_t pc, double* slots, void* rt);
 /// A block compiled to machine code (native/native.hpp): the same writes to the slots.
-using NativeFn = void (*)(double* slots);
+using NativeFn = void (*)(double* slots, const void* block, void* rt, NativeStepFn step);
 
 struct Block {
   std::vector<Instr> code;

@@ -1,7 +1,9 @@
 // C source for a compiled block: one C statement per instruction, in the interpreter's
-// order, on the same slot array. Only straight-line arithmetic and the pure library
-// functions are covered; a block with anything else (a switch, a memory block, a table,
-// a FORTRAN call, procedural jumps) stays interpreted as a whole.
+// order, on the same slot array. Arithmetic and the pure library functions are C code; every
+// other instruction (a switch with its locked mode, a memory block, a table, a FORTRAN call)
+// is a call back into the interpreter for that one instruction, so it means exactly what it
+// means interpreted. Only jumps cannot be handed back one at a time: a block with procedural
+// code or an implicit loop stays interpreted as a whole.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -125,7 +127,7 @@ bool Statement(const Instr& in, std::string& out) {
       break;
   }
   const char* f = Function(in.op);
-  if (f == nullptr) return false;
+  if (f == nullptr) return false;  // handed back to the interpreter
   if (Binary(in.op))
     fmt::format_to(std::back_inserter(out), "  s[{}] = {}(s[{}], s[{}]);\n", d, f, a, b);
   else
@@ -136,6 +138,8 @@ bool Statement(const Instr& in, std::string& out) {
 // The interpreter's PowInt (eval/execute_impl.hpp) for IEEE arithmetic, operation for
 // operation: x**n by squaring, 1/x**|n| for a negative n.
 constexpr const char* kPrologue = R"(#include <math.h>
+#include <stddef.h>
+typedef void (*csmp_step)(const void* block, size_t pc, double* s, void* rt);
 static double csmp_powi(double x, double n_real) {
   long n = (long)n_real;
   int negative = n < 0;
@@ -208,27 +212,31 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
   std::string out =
       fmt::format("/* csmp: native code of a block of {} instructions */\n", block.code.size());
   out += kPrologue;
+  constexpr const char* kParams = "double* s, const void* b, void* rt, csmp_step step";
   size_t parts = 0;
   for (size_t pc = 0; pc < block.code.size(); ++pc) {
-    if (pc % kPart == 0) {
-      if (pc > 0) out += "}\n";
-      fmt::format_to(std::back_inserter(out),
-                     "__attribute__((noinline)) static void csmp_part{}(double* s) {{\n", parts++);
-    }
-    if (!Statement(block.code[pc], out)) {
+    const Instr& in = block.code[pc];
+    if (in.op == Opcode::kImplStart || in.op == Opcode::kImplTest) {
       auto mark =
           std::lower_bound(block.marks.begin(), block.marks.end(), pc + 1,
                            [](const eval::StatementMark& m, size_t v) { return m.end < v; });
-      why = "it uses " + Describe(block.code[pc]);
+      why = "it uses " + Describe(in);
       if (mark != block.marks.end())
         why += fmt::format(" (in {}, line {})", mark->what, mark->loc.line);
       return std::nullopt;
     }
+    if (pc % kPart == 0) {
+      if (pc > 0) out += "}\n";
+      fmt::format_to(std::back_inserter(out),
+                     "__attribute__((noinline)) static void csmp_part{}({}) {{\n", parts++,
+                     kParams);
+    }
+    if (!Statement(in, out)) fmt::format_to(std::back_inserter(out), "  step(b, {}, s, rt);\n", pc);
   }
   if (parts > 0) out += "}\n";
-  out += "void csmp_block(double* s) {\n";
+  fmt::format_to(std::back_inserter(out), "void csmp_block({}) {{\n", kParams);
   for (size_t i = 0; i < parts; ++i)
-    fmt::format_to(std::back_inserter(out), "  csmp_part{}(s);\n", i);
+    fmt::format_to(std::back_inserter(out), "  csmp_part{}(s, b, rt, step);\n", i);
   out += "}\n";
   return out;
 }

@@ -28,7 +28,7 @@ namespace {
 
 // Part of every key: a change to what the generated code means (its entry point, the
 // slot layout it assumes) makes the old objects unreachable instead of wrong.
-constexpr const char* kAbi = "csmp-native-1";
+constexpr const char* kAbi = "csmp-native-2";
 
 uint64_t Fnv1a(const std::string& text) {
   uint64_t h = 14695981039346656037ull;

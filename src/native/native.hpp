@@ -7,7 +7,8 @@
 // The C code performs exactly the operations of the interpreter, in its order, on the same
 // slots, with the same library functions and without contraction or fast-math, so its
 // results are the interpreter's bit for bit: the interpreter still locates a bad value,
-// forms the Jacobian's tangents and runs every block the C code does not cover.
+// forms the Jacobian's tangents, runs the instructions the C code hands back (switches,
+// memory blocks, tables, FORTRAN calls) and every block with jumps.
 #pragma once
 
 #include <memory>
@@ -18,8 +19,10 @@
 
 namespace csmp::native {
 
-/// The C source of `block` as `void csmp_block(double* s)`, or nullopt with the reason
-/// (an operation the generator does not cover) in `why`.
+/// The C source of `block` as `csmp_block`, an eval::NativeFn: arithmetic and the pure
+/// library functions in C, every other instruction handed back to the interpreter one at a
+/// time. nullopt, with the reason in `why`, for a block with jumps (procedural code, an
+/// implicit loop), which stays interpreted.
 std::optional<std::string> GenerateC(const eval::Block& block, std::string& why);
 
 /// Where compiled code is kept: $CSMP_CACHE_DIR, else $XDG_CACHE_HOME/csmp, else

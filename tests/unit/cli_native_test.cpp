@@ -54,15 +54,36 @@ TEST_F(Native, EveryMethodGivesTheInterpretersNumbers) {
   }
 }
 
-TEST_F(Native, ADeckItDoesNotCoverRunsInterpretedAfterANote) {
-  Outcome interpreted = RunCsmp("run --format csv tests/golden/switch_blocks.csmp");
-  Outcome native = RunCsmp("run --native --format csv tests/golden/switch_blocks.csmp");
+TEST_F(Native, SwitchesMemoryBlocksTablesAndFortranAreHandedBackToTheInterpreter) {
+  for (std::string deck : {"tests/golden/switch_blocks.csmp", "tests/golden/step_lag.csmp",
+                           "tests/golden/memory_blocks.csmp", "tests/golden/function_tables.csmp",
+                           "tests/golden/fortran_calls.csmp", "tests/golden/chatter.csmp",
+                           "tests/golden/random_blocks.csmp", "tests/golden/delay_loop.csmp",
+                           "tests/golden/impuls_adaptive.csmp", "tests/golden/modint_modes.csmp",
+                           "tests/golden/subscript_runtime.csmp", "models/ship_turn.csmp"}) {
+    Outcome interpreted = RunCsmp("run --format csv " + deck);
+    Outcome native = RunCsmp("run --native --format csv " + deck);
+    EXPECT_EQ(native.exit_code, interpreted.exit_code) << deck;
+    EXPECT_EQ(native.out, interpreted.out) << deck;
+    EXPECT_EQ(native.err, interpreted.err) << deck;
+  }
+}
+
+TEST_F(Native, ADeckWithJumpsRunsInterpretedAfterANote) {
+  Outcome interpreted = RunCsmp("run --format csv tests/golden/implicit_loops.csmp");
+  Outcome native = RunCsmp("run --native --format csv tests/golden/implicit_loops.csmp");
   EXPECT_EQ(native.exit_code, 0);
   EXPECT_EQ(native.out, interpreted.out);
   EXPECT_EQ(native.err,
-            "csmp: note: --native: DYNAMIC is interpreted: it uses LIMIT (in 'L', "
-            "line 5)\n" +
+            "csmp: note: --native: DYNAMIC is interpreted: it uses an implicit loop (IMPL) (in "
+            "'X', line 6)\n" +
                 interpreted.err);
+  Outcome nosort = RunCsmp("run --native --format csv tests/golden/nosort_bang_bang.csmp");
+  EXPECT_EQ(nosort.err.rfind("csmp: note: --native: DYNAMIC is interpreted: it has procedural "
+                             "code (a PROCEDURE or NOSORT section)\n",
+                             0),
+            0u)
+      << nosort.err;
   Outcome hex = RunCsmp("run --native --compat 360 --format csv tests/golden/decay.csmp");
   EXPECT_NE(hex.err.find("csmp: note: --native: DYNAMIC is interpreted: --compat 360 computes "
                          "in System/360 arithmetic\n"),

@@ -118,6 +118,10 @@ struct Covered {
     put(Call(Builtin::kAmin1, {Sym(a), Sym(bb), Sym(c)}));
     put(Call(Builtin::kAmod, {Sym(c), Sym(bb)}));
     put(Call(Builtin::kDim, {Sym(a), Sym(bb)}));
+    // Handed back to the interpreter: switches, with the values of their inputs.
+    put(Call(Builtin::kLimit, {Num(-1), Num(1), Bin(Op::kMul, Sym(a), Sym(c))}));
+    put(Call(Builtin::kInsw, {Sym(a), Sym(bb), Sym(c)}));
+    put(Bin(Op::kAdd, Call(Builtin::kAbs, {Sym(a)}), Num(1)));
   }
 };
 
@@ -137,6 +141,8 @@ TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
   const std::string cache = TempCache("values");
   std::unique_ptr<Code> code = Build(p, cache);
   ASSERT_NE(code, nullptr);
+  eval::Program compiled = p;
+  compiled.dynamic.native = code->entry();
   const double inf = std::numeric_limits<double>::infinity();
   for (auto [a, b, c] : std::vector<std::array<double, 3>>{
            {2, 3, 0.5}, {-1.5, 0.25, 4}, {0, -2, -0.3}, {1e300, 1e-300, 0}, {-7, 2, inf}}) {
@@ -147,7 +153,7 @@ TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
       (*s)[m.c] = c;
     }
     eval::Execute(p.dynamic, interpreted.data());
-    code->entry()(native.data());
+    eval::Execute(compiled.dynamic, native.data());
     for (size_t i = 0; i < native.size(); ++i)
       EXPECT_TRUE(SameBits(native[i], interpreted[i]) ||
                   (std::isnan(native[i]) && std::isnan(interpreted[i])))
@@ -157,24 +163,30 @@ TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
       EXPECT_DOUBLE_EQ(native[m.out[0]], 6 + 0.5 / 3);  // A*B + C/B
       EXPECT_DOUBLE_EQ(native[m.out[2]], 0.125);        // 2**-3
       EXPECT_DOUBLE_EQ(native[m.out[4]], 0.25);         // 0.5**2
-      EXPECT_DOUBLE_EQ(native[m.out.back()], 0.0);      // DIM(2, 3)
+      const size_t n = m.out.size();
+      EXPECT_DOUBLE_EQ(native[m.out[n - 4]], 0.0);  // DIM(2, 3)
+      EXPECT_DOUBLE_EQ(native[m.out[n - 3]], 1.0);  // LIMIT(-1, 1, 2*0.5)
+      EXPECT_DOUBLE_EQ(native[m.out[n - 2]], 0.5);  // INSW(2, 3, 0.5): A >= 0 gives C
+      EXPECT_DOUBLE_EQ(native[m.out[n - 1]], 3.0);  // ABS(2) + 1
     }
   }
   fs::remove_all(cache);
 }
 
-TEST(NativeCode, WhatItDoesNotCoverIsNamedWithItsStatement) {
-  ModelBuilder b;
-  b.Add("TIME", sema::SymbolKind::kSystem);
-  auto x = b.Add("X", sema::SymbolKind::kData);
-  auto y = b.Add("Y", sema::SymbolKind::kComputed);
-  auto z = b.Add("Z", sema::SymbolKind::kComputed);
-  b.Dynamic(y, Bin(Op::kMul, Sym(x), Num(2)));
-  b.Dynamic(z, Call(Builtin::kLimit, {Num(0), Num(1), Sym(y)}));  // a switch of DYNAMIC
-  eval::Program p = eval::Compile(b.m);
+TEST(NativeCode, ABlockWithJumpsIsNotCompiledAndSaysWhy) {
+  eval::Block procedural;
+  procedural.code.push_back({eval::Opcode::kJump, 0, 0, 0, 0});
+  procedural.jump_units.push_back({0, 1});
   std::string why;
-  EXPECT_FALSE(GenerateC(p.dynamic, why).has_value());
-  EXPECT_EQ(why, "it uses LIMIT (in 'Z', line 2)");
+  EXPECT_FALSE(GenerateC(procedural, why).has_value());
+  EXPECT_EQ(why, "it has procedural code (a PROCEDURE or NOSORT section)");
+  eval::Block loop;
+  loop.code.push_back({eval::Opcode::kMul, 5, 3, 4});
+  loop.marks.push_back({1, 5, SourceLoc{0, 2, 4}, "'Y'"});
+  loop.code.push_back({eval::Opcode::kImplStart, 6, 0, 3, 7});
+  loop.marks.push_back({2, 7, SourceLoc{0, 3, 4}, "'X'"});
+  EXPECT_FALSE(GenerateC(loop, why).has_value());
+  EXPECT_EQ(why, "it uses an implicit loop (IMPL) (in 'X', line 3)");
 }
 
 TEST(NativeCode, TheSecondLoadComesFromTheCache) {
