@@ -294,7 +294,7 @@ py::object Load(const py::module_& m, std::string text, std::string name, bool a
 struct RunKeywords {
   py::object set, method, relerr, abserr, compat, jobs, sweep, zip, samples, seed, dist, design,
       runs, shard, jacobian;
-  bool stats = false, summary_only = false, check = true;
+  bool stats = false, summary_only = false, check = true, native = false;
 };
 
 cli::RunArgs ToArgs(const RunKeywords& k) {
@@ -307,6 +307,7 @@ cli::RunArgs ToArgs(const RunKeywords& k) {
   a.compat = OptionalText(k.compat, "compat");
   a.jacobian = OptionalText(k.jacobian, "jacobian");
   a.stats = k.stats;
+  a.native = k.native;
   a.sweep.sweeps = Axes(k.sweep, "sweep");
   a.sweep.zips = Axes(k.zip, "zip");
   a.sweep.dists = Dists(k.dist);
@@ -345,6 +346,13 @@ py::object RunDeckPython(const Deck& deck, const RunKeywords& k) {
   if (out->rc == cli::kExitDeckError)
     Raise(m.attr("DeckError")(text, Diagnostics(out->diag, out->sources, m)));
   Warn(out->diag, out->sources, m, 1, out->load_begin, out->load_end);
+  if (!out->native_note.empty()) {
+    std::string note = out->native_note;
+    const std::string prefix = "csmp: note: --native: ";
+    if (note.rfind(prefix, 0) == 0) note = "native=True: " + note.substr(prefix.size());
+    while (!note.empty() && note.back() == '\n') note.pop_back();
+    py::module_::import("warnings").attr("warn")(note, py::handle(PyExc_RuntimeWarning), 2);
+  }
   py::list runs;
   for (RunData& r : out->runs) runs.append(MakeRun(r, m));
   py::object result = m.attr("Result")(runs, Recording(out->recorder), out->summary_csv,
@@ -404,12 +412,13 @@ settings do not affect each other, and one Deck may be run from several threads.
              py::object compat, py::object jobs, py::object sweep, py::object zip,
              py::object samples, py::object seed, py::object dist, py::object design,
              py::object runs, py::object shard, py::object jacobian, bool stats, bool summary_only,
-             bool check) {
+             bool check, bool native) {
             RunKeywords k{set,     method, relerr, abserr, compat, jobs,  sweep,   zip,
                           samples, seed,   dist,   design, runs,   shard, jacobian};
             k.stats = stats;
             k.summary_only = summary_only;
             k.check = check;
+            k.native = native;
             return RunDeckPython(d, k);
           },
           py::kw_only(), py::arg("set") = py::none(), py::arg("method") = py::none(),
@@ -420,7 +429,8 @@ settings do not affect each other, and one Deck may be run from several threads.
           py::arg("dist") = py::none(), py::arg("design") = py::none(),
           py::arg("runs") = py::none(), py::arg("shard") = py::none(),
           py::arg("jacobian") = py::none(), py::arg("stats") = false,
-          py::arg("summary_only") = false, py::arg("check") = true, kRunDoc)
+          py::arg("summary_only") = false, py::arg("check") = true, py::arg("native") = false,
+          kRunDoc)
       .def("__repr__", [](const Deck& d) {
         return "<csmp.Deck '" + d.loaded().name + "': " + std::to_string(d.model().runs.size()) +
                " run" + (d.model().runs.size() == 1 ? "" : "s") + ">";

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "cli/exit_codes.hpp"
+#include "cli/native_option.hpp"
 #include "driver/timer.hpp"
 #include "output/prepare_writer.hpp"
 #include "output/summary_writer.hpp"
@@ -113,6 +114,12 @@ void RunDeck(const LoadedDeck& deck, const cli::RunArgs& args, bool keep_rows,
     out.rc = cli::PlanSweep(*model, request, options, plan, out.diag);
   if (out.rc != cli::kExitOk) return;
   cli::Executable compiled = cli::Compile(*model, library.get(), options);
+  std::unique_ptr<native::Code> native_code;
+  if (args.native) {
+    std::ostringstream note;
+    native_code = cli::UseNativeCode(compiled.program, options.s360, false, note);
+    out.native_note = note.str();
+  }
 
   Collector collector(keep_rows);
   std::ostringstream summary_text;

@@ -74,6 +74,8 @@ struct JobOutput {
   /// The diagnostics of reading the deck again, diag.diagnostics()[load_begin, load_end):
   /// the same as when it was loaded.
   size_t load_begin = 0, load_end = 0;
+  /// native=True that could not be honoured: why DYNAMIC was interpreted.
+  std::string native_note;
 };
 
 /// Runs the deck with `args` as `csmp run` would. The runs go on another thread while

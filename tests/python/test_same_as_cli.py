@@ -97,3 +97,23 @@ def test_jobs_do_not_change_the_numbers():
     assert one.csv == two.csv
     for a, b in zip(one.runs, two.runs):
         assert a.values.tobytes() == b.values.tobytes()
+
+
+@pytest.mark.parametrize("name", ["program1", "zigzag"])
+def test_native_code_gives_the_interpreters_arrays(name, tmp_cwd, monkeypatch):
+    monkeypatch.setenv("CSMP_CACHE_DIR", str(tmp_cwd / "cache"))
+    path = ROOT / "models" / "thesis" / f"{name}.csmp"
+    code, out, _ = run_cli(path, "--format", "csv", "--jobs", "1", cwd=tmp_cwd)
+    assert code == 0
+    result = csmp.load(path).run(jobs=1, native=True)
+    assert_same(result, out)
+    assert list((tmp_cwd / "cache").glob("block-*.so"))  # it was compiled, not interpreted
+
+
+def test_native_code_that_cannot_be_used_is_a_warning(tmp_cwd, monkeypatch):
+    monkeypatch.setenv("CSMP_CACHE_DIR", str(tmp_cwd / "cache"))
+    deck = csmp.load(ROOT / "tests" / "golden" / "implicit_loops.csmp")
+    with pytest.warns(RuntimeWarning, match=r"^native=True: DYNAMIC is interpreted: it uses an "
+                      r"implicit loop \(IMPL\) \(in 'X', line 6\)$"):
+        result = deck.run(native=True)
+    assert result.csv == deck.run().csv
