@@ -254,6 +254,13 @@ int CheckModelOptions(sema::Model& model, const std::vector<SetValue>& sets,
   }
   if (options.s360 && !driver::CheckCompatMethods(model.runs, options.method, diag))
     return options.method ? kExitUsage : kExitDeckError;
+  if (options.s360 && !driver::CheckCompatRange(model, options.overrides, diag)) {
+    // A value without a place is a --set value: the command line's.
+    bool from_deck = std::any_of(
+        diag.diagnostics().begin(), diag.diagnostics().end(),
+        [](const Diagnostic& d) { return d.severity == Severity::kError && d.loc.valid(); });
+    return from_deck ? kExitDeckError : kExitUsage;
+  }
   return kExitOk;
 }
 

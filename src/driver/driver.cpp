@@ -11,6 +11,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "base/s360_float.hpp"
@@ -903,6 +905,89 @@ bool CheckCompatMethods(const std::vector<sema::RunSpec>& runs, std::optional<se
                            run.index, sema::MethodName(m)));
     if (method) break;  // --method: one error for the command line
   }
+  return ok;
+}
+
+namespace {
+
+/// The constants of an expression beyond the short floats' range, each reported once.
+void CheckConstants(const sema::Expr& e, std::set<std::pair<uint32_t, uint32_t>>& seen,
+                    DiagnosticSink& diag, bool& ok) {
+  if (e.kind == sema::ExprKind::kNumber && std::fabs(e.number) > s360::kMax &&
+      seen.insert({e.loc.line, e.loc.column}).second) {
+    ok = false;
+    diag.Error(e.loc, fmt::format("the constant {:.6g} is beyond the largest System/360 short "
+                                  "float (about 7.2E+75): --compat 360 cannot represent it",
+                                  e.number));
+  }
+  for (const sema::Expr& a : e.args) CheckConstants(a, seen, diag, ok);
+}
+
+}  // namespace
+
+bool CheckCompatRange(const sema::Model& model, const std::vector<Override>& overrides,
+                      DiagnosticSink& diag) {
+  auto set_here = [&](sema::SymbolId id) {
+    return std::any_of(overrides.begin(), overrides.end(),
+                       [&](const Override& o) { return model.Find(o.name) == id; });
+  };
+  bool ok = true;
+  auto beyond = [](double v) { return std::isfinite(v) && std::fabs(v) > s360::kMax; };
+  std::set<std::string> said;  // a value given once and in force in every run: said once
+  auto report = [&](SourceLoc loc, const std::string& what, double v) {
+    if (!said.insert(fmt::format("{}:{}:{}", loc.line, loc.column, what)).second) return;
+    ok = false;
+    diag.Error(loc, fmt::format("{} = {:.6g} is beyond the largest System/360 short float "
+                                "(about 7.2E+75): --compat 360 cannot represent it",
+                                what, v));
+  };
+  for (const sema::RunSpec& run : model.runs) {
+    for (auto [id, v] : run.data) {
+      if (!beyond(v)) continue;
+      const std::string& name = model.symbols[id].name;
+      if (set_here(id))
+        report({}, "--set " + name, v);
+      else
+        report(model.symbols[id].defined_at, "'" + name + "'", v);
+    }
+    const sema::Timer& t = run.timer;
+    const std::pair<const char*, const std::optional<double>*> timers[] = {
+        {"FINTIM", &t.fintim}, {"DELT", &t.delt},     {"PRDEL", &t.prdel},
+        {"OUTDEL", &t.outdel}, {"DELMIN", &t.delmin}, {"DELMAX", &t.delmax}};
+    for (auto [name, value] : timers) {
+      if (!*value || !beyond(**value)) continue;
+      auto at = t.locs.find(name);
+      const bool located = at != t.locs.end() && at->second.valid();
+      report(located ? at->second : SourceLoc{}, located ? name : std::string("--set ") + name,
+             **value);
+    }
+    for (size_t i = 0; i < run.tables.size() && i < model.tables.size(); ++i)
+      for (const std::vector<double>* points : {&run.tables[i].x, &run.tables[i].y})
+        for (double v : *points)
+          if (beyond(v)) report(run.tables[i].loc, "a point of FUNCTION " + model.tables[i], v);
+  }
+  std::set<std::pair<uint32_t, uint32_t>> seen;
+  auto equations = [&](const std::vector<sema::Equation>& eqs) {
+    for (const sema::Equation& eq : eqs) CheckConstants(eq.value, seen, diag, ok);
+  };
+  equations(model.initial);
+  equations(model.dynamic);
+  equations(model.terminal);
+  for (const sema::Integrator& in : model.integrators) {
+    CheckConstants(in.ic, seen, diag, ok);
+    CheckConstants(in.rate, seen, diag, ok);
+  }
+  for (const sema::ImplicitLoop& loop : model.implicit_loops) {
+    CheckConstants(loop.guess, seen, diag, ok);
+    CheckConstants(loop.error, seen, diag, ok);
+    equations(loop.body);
+  }
+  for (const sema::ProceduralBlock& pb : model.procedures)
+    for (const sema::ProcStatement& st : pb.statements) {
+      CheckConstants(st.value, seen, diag, ok);
+      for (const sema::Expr& a : st.args) CheckConstants(a, seen, diag, ok);
+    }
+  for (const sema::FinishCondition& f : model.finish) CheckConstants(f.value, seen, diag, ok);
   return ok;
 }
 

@@ -83,6 +83,13 @@ struct Options {
 bool CheckCompatMethods(const std::vector<sema::RunSpec>& runs, std::optional<sema::Method> method,
                         DiagnosticSink& diag);
 
+/// Under --compat 360: an error for each value the deck gives (data, TIMER values, FUNCTION
+/// table points, constants in its statements) beyond the largest System/360 short float
+/// (about 7.2E+75), which the arithmetic could only make infinite; false if there was one.
+/// Located at the value's card; a --set value (a name in `overrides`) has no place.
+bool CheckCompatRange(const sema::Model& model, const std::vector<Override>& overrides,
+                      DiagnosticSink& diag);
+
 struct JobResult {
   int runs = 0;
   int failed_runs = 0;

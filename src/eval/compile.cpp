@@ -39,6 +39,12 @@ class Compiler {
     };
     targets(model.initial, initial_targets_);
     targets(model.dynamic, dynamic_targets_);
+    // An implicit loop's statements are computed in DYNAMIC too (Model::Computes names only
+    // the loop's output): none of them is a run constant.
+    for (const sema::ImplicitLoop& loop : model.implicit_loops) {
+      dynamic_targets_.insert(loop.output);
+      targets(loop.body, dynamic_targets_);
+    }
   }
 
   Program Run();
@@ -78,6 +84,10 @@ class Compiler {
   int32_t EmitShared(const Expr& e, int32_t dst);
   void Forget(std::span<const sema::SymbolId> written);
   void ForgetAll();
+  // --- run constants computed once per run (docs/performance.md, "Run constants")
+  /// Arithmetic and pure calls, not a bare name or number, whose names are all run constants.
+  bool Hoistable(const Expr& e, std::string& key) const;
+  int32_t EmitHoisted(const Expr& e, int32_t dst, const std::string& key);
 
   const sema::Model& model_;
   Program prog_;
@@ -109,6 +119,9 @@ class Compiler {
   std::unordered_map<std::string, int> share_count_;
   std::unordered_map<std::string, int32_t> shared_;
   std::unordered_map<sema::SymbolId, std::vector<std::string>> shared_readers_;
+  // Run-constant subexpressions of DYNAMIC: key -> the slot the breakpoints block fills.
+  bool hoisting_ = false;
+  std::unordered_map<std::string, int32_t> hoisted_;
 };
 
 int32_t Compiler::SwitchIndex(Opcode op, SourceLoc loc) {
@@ -515,6 +528,54 @@ void Compiler::ForgetAll() {
   shared_readers_.clear();
 }
 
+// --- run constants computed once per run
+//
+// A subexpression of DYNAMIC whose names are all run constants (data, INITIAL's results:
+// Compiler::IsRunConstant) has the same value at every evaluation of a run: `(YR - M)*U*R`
+// computes YR - M each time. Such a subexpression (arithmetic and the pure calls only, the
+// largest one that qualifies) is computed once per run, into a slot of its own, by the block
+// that also computes the switching times (run after INITIAL and after a CONTINUE's new data,
+// driver.cpp), and DYNAMIC reads the slot. The operations and their order are the same, so
+// the value is the same double. Identical subexpressions share one slot. Not done in a deck
+// with FORTRAN subprograms: a FUNCTION or SUBROUTINE may assign a data name through its
+// arguments or COMMON while DYNAMIC runs.
+
+bool Compiler::Hoistable(const Expr& e, std::string& key) const {
+  std::vector<sema::SymbolId> reads;
+  if (!ShareKey(e, key, &reads)) return false;
+  for (sema::SymbolId r : reads) {
+    Expr name;
+    name.kind = ExprKind::kSymbol;
+    name.symbol = r;
+    if (!IsRunConstant(name)) return false;
+  }
+  return true;
+}
+
+int32_t Compiler::EmitHoisted(const Expr& e, int32_t dst, const std::string& key) {
+  int32_t slot;
+  if (auto it = hoisted_.find(key); it != hoisted_.end()) {
+    slot = it->second;
+  } else {
+    slot = next_slot_++;
+    // Emitted into the other block in the middle of a DYNAMIC statement: its temporaries
+    // and the state of DYNAMIC's emission are put back afterwards.
+    Block* const block = block_;
+    const int32_t used = temps_used_;
+    const bool sharing = std::exchange(sharing_, false);
+    hoisting_ = false;
+    EmitStatement(prog_.breakpoints, e, slot, false, e.loc, "run constant");
+    block_ = block;
+    temps_used_ = used;
+    sharing_ = sharing;
+    hoisting_ = true;
+    hoisted_.emplace(key, slot);
+  }
+  if (dst < 0) return slot;
+  block_->code.push_back({Opcode::kMov, dst, slot, 0});
+  return dst;
+}
+
 int32_t Compiler::EmitUserCall(const Expr& e, int32_t dst) {
   const auto& sizes = model_.subprograms[e.subprogram].array_sizes;
   const auto symbols = static_cast<size_t>(model_.symbols.size());
@@ -582,6 +643,11 @@ int32_t Compiler::Emit(const Expr& e, int32_t dst) {
     block_->code.push_back({op, dst, a, b});
     return dst;
   };
+  if (hoisting_ &&
+      (e.kind == ExprKind::kUnary || e.kind == ExprKind::kBinary || e.kind == ExprKind::kCall)) {
+    std::string key;
+    if (Hoistable(e, key)) return EmitHoisted(e, dst, key);
+  }
   if (sharing_ && Shareable(e)) {
     if (int32_t shared = EmitShared(e, dst); shared >= 0) return shared;
   }
@@ -593,6 +659,11 @@ int32_t Compiler::Emit(const Expr& e, int32_t dst) {
     case ExprKind::kSymbol:
       return dst < 0 ? e.symbol : place(Opcode::kMov, e.symbol, 0);
     case ExprKind::kUnary: {
+      // -1.0 is a constant (the sign of a double flips exactly in either arithmetic).
+      if (e.op == Op::kNeg && e.args[0].kind == ExprKind::kNumber) {
+        const int32_t c = Constant(-e.args[0].number);
+        return dst < 0 ? c : place(Opcode::kMov, c, 0);
+      }
       int32_t a = Emit(e.args[0], -1);
       if (e.op == Op::kNot) return place(Opcode::kNot, a, 0);
       return place(Opcode::kNeg, a, 0);
@@ -903,6 +974,7 @@ Program Compiler::Run() {
     if (eq.procedure < 0 && eq.implicit < 0) CountShared(eq.value);
   for (const auto& in : model_.integrators) CountShared(in.rate);
   sharing_ = true;
+  hoisting_ = model_.subprograms.empty();
   EmitSegment(prog_.dynamic, model_.dynamic);
   for (const auto& in : model_.integrators) {
     int32_t rate = next_slot_++;
@@ -913,6 +985,7 @@ Program Compiler::Run() {
   rate_state_ = -1;
   EmitDelayRecords();
   sharing_ = false;
+  hoisting_ = false;
   ForgetAll();
   // Switching times that are run constants become breakpoints, computed once per run.
   std::vector<const Expr*> args = switch_args_;

@@ -67,7 +67,7 @@ std::string Disassemble(const Program& p, const sema::Model& m) {
   std::string out = fmt::format("slots: {}\n", p.slot_count);
   ListBlock("INITIAL", p.initial, p, m, out);
   ListBlock("INITIAL CONDITIONS", p.ics, p, m, out);
-  ListBlock("SWITCHING TIMES", p.breakpoints, p, m, out);
+  ListBlock("RUN CONSTANTS AND SWITCHING TIMES", p.breakpoints, p, m, out);
   ListBlock("DYNAMIC", p.dynamic, p, m, out);
   ListBlock("TERMINAL", p.terminal, p, m, out);
   return out;

@@ -127,7 +127,9 @@ struct Program {
   int32_t interval_end_slot = -1;     ///< end of the integration interval (hidden)
   Block initial;                      ///< INITIAL segment, sorted
   Block ics;                          ///< integrator initial conditions -> state slots
-  Block breakpoints;                  ///< STEP/RAMP times whose arguments are run constants
+  /// Once per run, after INITIAL and after a CONTINUE's new data: the run-constant
+  /// subexpressions of DYNAMIC, and the STEP/RAMP/IMPULS times whose arguments are run constants.
+  Block breakpoints;
   Block dynamic;   ///< DYNAMIC, sorted, then every integrator's rate -> rate slots
   Block terminal;  ///< TERMINAL, deck order
   /// g_i = X - value of every FINISH condition (sema::Model::finish order) -> finish_slots;

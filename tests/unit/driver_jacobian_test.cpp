@@ -42,6 +42,7 @@ class JacobianTest : public ::testing::Test {
     }
     rt_.memory.assign(prog_.memory_count, {});
     eval::Execute(prog_.initial, slots_.data(), &rt_);
+    eval::Execute(prog_.breakpoints, slots_.data(), &rt_);  // as the driver does before a run
     system_.emplace(prog_, slots_.data(), &rt_);
   }
 

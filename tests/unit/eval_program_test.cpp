@@ -2,6 +2,7 @@
 // built by hand, against values worked out by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -71,6 +72,7 @@ std::vector<double> RunDynamic(const sema::Model& m, const Program& p,
                                std::vector<std::pair<sema::SymbolId, double>> data) {
   std::vector<double> slots = p.initial_slots;
   for (auto [id, v] : data) slots[id] = v;
+  Execute(p.breakpoints, slots.data());  // the run constants, as the driver does first
   Execute(p.dynamic, slots.data());
   (void)m;
   return slots;
@@ -119,8 +121,8 @@ size_t CountOps(const Block& block, Opcode op) {
 TEST(EvalProgram, APureCallOnTheSameArgumentsIsComputedOncePerEvaluation) {
   ModelBuilder b;
   b.Add("TIME", sema::SymbolKind::kSystem);
-  auto psi = b.Add("PSI", sema::SymbolKind::kData);
-  auto u = b.Add("U", sema::SymbolKind::kData);
+  auto psi = b.Add("PSI", sema::SymbolKind::kState);  // states: not run constants
+  auto u = b.Add("U", sema::SymbolKind::kState);
   auto xd = b.Add("XDOT", sema::SymbolKind::kComputed);
   auto yd = b.Add("YDOT", sema::SymbolKind::kComputed);
   auto w = b.Add("W", sema::SymbolKind::kComputed);
@@ -167,6 +169,36 @@ TEST(EvalProgram, APureCallIsNotSharedAcrossAnAssignmentOfItsArgument) {
   auto s = RunDynamic(b.m, p, {});
   EXPECT_DOUBLE_EQ(s[d1], 1.6487212707001282);  // e**0.5
   EXPECT_DOUBLE_EQ(s[d2], 7.38905609893065);    // e**2
+}
+
+TEST(EvalProgram, RunConstantSubexpressionsAreComputedOncePerRun) {
+  ModelBuilder b;
+  b.Add("TIME", sema::SymbolKind::kSystem);
+  auto k = b.Add("K", sema::SymbolKind::kData);
+  auto m = b.Add("M", sema::SymbolKind::kData);
+  auto x = b.Add("X", sema::SymbolKind::kState);
+  auto f = b.Add("F", sema::SymbolKind::kComputed);
+  auto g = b.Add("G", sema::SymbolKind::kComputed);
+  // F = (K - M)*X + SQRT(K*M); G = X/(K - M): K - M and SQRT(K*M) once per run, shared.
+  b.Dynamic(f, Bin(Op::kAdd, Bin(Op::kMul, Bin(Op::kSub, Sym(k), Sym(m)), Sym(x)),
+                   Call(Builtin::kSqrt, {Bin(Op::kMul, Sym(k), Sym(m))})));
+  b.Dynamic(g, Bin(Op::kDiv, Sym(x), Bin(Op::kSub, Sym(k), Sym(m))));
+  Program p = Compile(b.m);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kSub), 0u);
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kSqrt), 0u);
+  EXPECT_EQ(CountOps(p.breakpoints, Opcode::kSub), 1u);
+  EXPECT_EQ(CountOps(p.breakpoints, Opcode::kSqrt), 1u);
+  // Two runs with other data: the once-per-run block is run first, as the driver does.
+  for (auto [kv, mv, xv] : {std::array<double, 3>{9, 4, 2}, std::array<double, 3>{3, 1, 5}}) {
+    std::vector<double> s = p.initial_slots;
+    s[k] = kv;
+    s[m] = mv;
+    s[x] = xv;
+    Execute(p.breakpoints, s.data());
+    Execute(p.dynamic, s.data());
+    EXPECT_DOUBLE_EQ(s[f], (kv - mv) * xv + std::sqrt(kv * mv));  // 9,4,2: 5*2 + 6 = 16
+    EXPECT_DOUBLE_EQ(s[g], xv / (kv - mv));
+  }
 }
 
 TEST(EvalProgram, IntegerArithmeticTruncatesTowardZero) {
@@ -317,11 +349,13 @@ TEST(EvalProgram, FindsTheStatementThatWentBad) {
   Program p = Compile(b.m);
   std::vector<double> s = p.initial_slots;
   s[a] = -2;
+  Execute(p.breakpoints, s.data());  // ALOG(A) is a run constant: computed once, read by 'Y'
   const StatementMark* bad = FindBadStatement(p.dynamic, s.data());
   ASSERT_NE(bad, nullptr);
   EXPECT_EQ(bad->what, "'Y'");
   EXPECT_EQ(bad->loc.line, 7u);
   s[a] = 2;
+  Execute(p.breakpoints, s.data());
   EXPECT_EQ(FindBadStatement(p.dynamic, s.data()), nullptr);
 }
 

@@ -152,7 +152,9 @@ TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
       (*s)[m.bb] = b;
       (*s)[m.c] = c;
     }
+    eval::Execute(p.breakpoints, interpreted.data());  // the run constants, then DYNAMIC
     eval::Execute(p.dynamic, interpreted.data());
+    eval::Execute(compiled.breakpoints, native.data());
     eval::Execute(compiled.dynamic, native.data());
     for (size_t i = 0; i < native.size(); ++i)
       EXPECT_TRUE(SameBits(native[i], interpreted[i]) ||

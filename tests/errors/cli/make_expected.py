@@ -13,6 +13,8 @@ D = 'tests/golden/decay.csmp'
 P = 'tests/errors/cli/with_prepare.csmp'
 BIG = 'is larger than the largest double, about 1.8E308'
 METHODS = '(RKS RKSDP MILNE STIFF RKSFX RECT TRAPZ SIMP ADAMS)'
+S360 = ('is beyond the largest System/360 short float (about 7.2E+75): --compat 360 cannot '
+        'represent it')
 NOTNUM = "csmp: error: --set expects NAME=VALUE with a number, got '{}'"
 
 C = {
@@ -274,6 +276,18 @@ C.update({
                                         ["csmp: error: --relerr 0 with the deck's ABSERR 0 of 'Y' "
                                          "leaves 'Y' no error bound (ABSERR + RELERR*|Y| is zero): "
                                          'give one of them a positive value']),
+  'compat_fintim_beyond_short_float': (
+      'run tests/errors/timer_fintim_huge.csmp --compat 360', 65,
+      [f'tests/errors/timer_fintim_huge.csmp:3:7: error: FINTIM = 1e+300 {S360}',
+       '    3 | TIMER FINTIM=1.0E300', '      |       ^']),
+  'compat_data_and_constant_beyond_short_float': (
+      'run tests/errors/cli/compat_big.csmp --compat 360', 65,
+      [f"tests/errors/cli/compat_big.csmp:2:7: error: 'K' = 1e+100 {S360}",
+       '    2 | PARAM K=1.0E100', '      |       ^',
+       f'tests/errors/cli/compat_big.csmp:3:25: error: the constant 1e+80 {S360}',
+       '    3 |    Y = INTGRL(1.0, -Y + 1.0E80*K*0.0)', '      |                         ^']),
+  'compat_set_beyond_short_float': (f'run {D} --compat 360 --set K=1E80', 64,
+                                    [f'csmp: error: --set K = 1e+80 {S360}']),
   'set_twice': (f'run {D} --set K=1 --set k=2', 64,
                 ['csmp: error: --set gives K twice (K=1 and k=2): give it once, or sweep it with '
                  '--sweep K=v1,v2 for one run per value']),
