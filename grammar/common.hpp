@@ -8,6 +8,7 @@
 // calls into X3's encodings cannot assert on a byte >= 0x80.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -66,16 +67,37 @@ inline ScannedNumber ScanNumber(std::string_view s) {
       i = j;
     }
   }
-  std::string text(s.substr(0, i));
-  bool nonzero = false;
-  for (char& c : text) {
+  // The text with FORTRAN's double-precision exponent letter D read as E, on the stack.
+  char text[64];
+  const bool small = i < sizeof text;
+  bool nonzero = false, mantissa = true;
+  for (size_t k = 0; k < i && small; ++k) {
+    char c = s[k];
     if (c == 'D' || c == 'E') {
-      c = 'E';  // FORTRAN double-precision exponent
-      break;
+      c = 'E';
+      mantissa = false;
     }
-    nonzero = nonzero || (c >= '1' && c <= '9');
+    if (mantissa) nonzero = nonzero || (c >= '1' && c <= '9');
+    text[k] = c;
   }
-  ScannedNumber n{i, std::strtod(text.c_str(), nullptr), !dot && !exponent};
+  // std::from_chars reads the same correctly rounded double as strtod without the locale and
+  // the string; a number out of range (or too long for the buffer) takes strtod's path, which
+  // gives HUGE_VAL or 0 for the checks below.
+  double value = 0;
+  auto [end, ec] = small ? std::from_chars(text, text + i, value) : std::from_chars_result{};
+  if (!small || ec != std::errc() || end != text + i) {
+    std::string copy(s.substr(0, i));
+    nonzero = false;
+    for (char& c : copy) {
+      if (c == 'D' || c == 'E') {
+        c = 'E';
+        break;
+      }
+      nonzero = nonzero || (c >= '1' && c <= '9');
+    }
+    value = std::strtod(copy.c_str(), nullptr);
+  }
+  ScannedNumber n{i, value, !dot && !exponent};
   n.overflow = n.value == HUGE_VAL;
   n.underflow = nonzero && n.value == 0;
   return n;
