@@ -245,22 +245,19 @@ int CheckModelOptions(sema::Model& model, const std::vector<SetValue>& sets,
   if (!ApplySetValues(model, sets, options.overrides, diag)) return kExitUsage;
   for (const SetValue& s : sets)
     options.echo.push_back("--set " + s.text + "  (in place of the deck's value)");
-  if (!driver::CheckTimers(model, {options.method, options.relerr, options.abserr}, diag)) {
-    // A located error is the deck's; one without a place comes from a --set value.
+  // A located error is the deck's; one without a place comes from a --set value.
+  auto deck_or_usage = [&] {
     bool from_deck = std::any_of(
         diag.diagnostics().begin(), diag.diagnostics().end(),
         [](const Diagnostic& d) { return d.severity == Severity::kError && d.loc.valid(); });
     return from_deck ? kExitDeckError : kExitUsage;
-  }
+  };
+  if (!driver::CheckTimers(model, {options.method, options.relerr, options.abserr}, diag))
+    return deck_or_usage();
   if (options.s360 && !driver::CheckCompatMethods(model.runs, options.method, diag))
     return options.method ? kExitUsage : kExitDeckError;
-  if (options.s360 && !driver::CheckCompatRange(model, options.overrides, diag)) {
-    // A value without a place is a --set value: the command line's.
-    bool from_deck = std::any_of(
-        diag.diagnostics().begin(), diag.diagnostics().end(),
-        [](const Diagnostic& d) { return d.severity == Severity::kError && d.loc.valid(); });
-    return from_deck ? kExitDeckError : kExitUsage;
-  }
+  if (options.s360 && !driver::CheckCompatRange(model, options.overrides, diag))
+    return deck_or_usage();
   return kExitOk;
 }
 

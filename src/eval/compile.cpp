@@ -67,6 +67,8 @@ class Compiler {
   void EmitCallStatement(const sema::ProcStatement& st);
   void EmitStore(const sema::ProcStatement& st);
   bool IsRunConstant(const Expr& e) const;
+  /// A name that keeps its value through a run: not a state, not TIME, not computed in DYNAMIC.
+  bool IsRunConstantName(sema::SymbolId id) const;
   /// A switch index for an instruction of DYNAMIC (Instr::m), -1 elsewhere.
   int32_t SwitchIndex(Opcode op, SourceLoc loc);
   /// A sorted equation: an ordinary statement, or an implicit loop.
@@ -543,13 +545,8 @@ void Compiler::ForgetAll() {
 bool Compiler::Hoistable(const Expr& e, std::string& key) const {
   std::vector<sema::SymbolId> reads;
   if (!ShareKey(e, key, &reads)) return false;
-  for (sema::SymbolId r : reads) {
-    Expr name;
-    name.kind = ExprKind::kSymbol;
-    name.symbol = r;
-    if (!IsRunConstant(name)) return false;
-  }
-  return true;
+  return std::all_of(reads.begin(), reads.end(),
+                     [&](sema::SymbolId r) { return IsRunConstantName(r); });
 }
 
 int32_t Compiler::EmitHoisted(const Expr& e, int32_t dst, const std::string& key) {
@@ -938,15 +935,14 @@ void Compiler::EmitProcedureCode(Block& block, const sema::ProceduralBlock& pb) 
   for (sema::SymbolId out : pb.outputs) block.code.push_back({Opcode::kAdd, out, out, flag});
 }
 
+bool Compiler::IsRunConstantName(sema::SymbolId id) const {
+  return model_.symbols[id].kind != sema::SymbolKind::kState && id != prog_.time_slot &&
+         !dynamic_targets_.count(id);
+}
+
 bool Compiler::IsRunConstant(const Expr& e) const {
   if (e.kind == ExprKind::kElement) return false;  // any element of the array may be computed
-  if (e.kind == ExprKind::kSymbol) {
-    const sema::Symbol& s = model_.symbols[e.symbol];
-    if (s.kind == sema::SymbolKind::kState) return false;
-    if (e.symbol == prog_.time_slot) return false;
-    if (dynamic_targets_.count(e.symbol)) return false;
-    return true;
-  }
+  if (e.kind == ExprKind::kSymbol) return IsRunConstantName(e.symbol);
   if (e.kind == ExprKind::kCall &&
       (e.builtin == Builtin::kStep || e.builtin == Builtin::kRamp || e.builtin == Builtin::kSine ||
        e.builtin == Builtin::kDelay || e.builtin == Builtin::kZhold ||

@@ -54,14 +54,14 @@ std::string Compiler() {
   return cc != nullptr && *cc != '\0' ? cc : "cc";
 }
 
+/// The compiler's first line that says "error", else its first line.
 std::string FirstLine(const std::string& path) {
   std::ifstream in(path);
   std::string line, first;
-  while (std::getline(in, line))
-    if (line.find("error") != std::string::npos || first.empty()) {
-      first = line;
-      if (line.find("error") != std::string::npos) break;
-    }
+  while (std::getline(in, line)) {
+    if (line.find("error") != std::string::npos) return line;
+    if (first.empty()) first = line;
+  }
   return first;
 }
 
