@@ -32,6 +32,7 @@ constexpr bool IsAlnum(char c) { return IsAlpha(c) || IsDigit(c); }
 inline bool DottedOperatorFollows(std::string_view rest) {
   static constexpr std::string_view kWords[] = {"EQ.", "NE.",  "LT.", "LE.", "GT.",
                                                 "GE.", "AND.", "OR.", "NOT."};
+  if (rest.empty() || !IsUpper(rest[0])) return false;  // 1.5, 1.E3: no word to compare
   for (std::string_view w : kWords)
     if (rest.substr(0, w.size()) == w) return true;
   return false;
@@ -48,6 +49,8 @@ struct ScannedNumber {
 /// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
 /// 2.5D0. A '.' that opens a dotted operator is left alone, so '1.EQ.2' scans '1'.
 inline ScannedNumber ScanNumber(std::string_view s) {
+  // Most calls are at a name, a blank or an operator: answered before any scanning.
+  if (s.empty() || !(IsDigit(s[0]) || s[0] == '.')) return {};
   size_t i = 0, digits = 0;
   while (i < s.size() && IsDigit(s[i])) ++i, ++digits;
   bool dot = false;

@@ -232,13 +232,15 @@ std::string Refine(const std::string& s, size_t where, const std::string& which,
   if (c == '.') {
     size_t e = where + 1;
     while (e < s.size() && IsAlpha(s[e])) ++e;
-    if (e > where + 1 && e < s.size() && s[e] == '.') {
+    // A known operator where a value belongs (Y = .NE. 2) is left to the plain message.
+    if (e > where + 1 && e < s.size() && s[e] == '.' &&
+        !grammar::DottedOperatorFollows(std::string_view(s).substr(where + 1))) {
       at = where;
       return fmt::format("unknown operator '{}'", s.substr(where, e + 1 - where));
     }
   }
   // -'ONE'*Y: text in apostrophes stands only on TITLE, LABEL and FORTRAN cards.
-  if (which == "argument" || which == "expression") {
+  if (which == "argument" || which == "expression" || which == "subscript") {
     size_t q = where < s.size() && (c == '-' || c == '+') ? SkipBlanks(s, where + 1) : where;
     if (q < s.size() && s[q] == '\'') {
       at = q;

@@ -1301,6 +1301,10 @@ E.update({
     (3, 17, 'error', 'TIMER takes a number, not an expression', []),
   ],
   'print_expression': [(4, 8, 'error', 'PRINT takes names, not expressions', [])],
+  'subscript_missing': [(3, 6, 'error', 'expected subscript', []),
+                        (4, 9, 'error', 'expected subscript', [])],
+  'expr_known_operator_first': [(2, 8, 'error', 'expected expression', []),
+                                (3, 14, 'error', 'expected expression', [])],
   'expr_bad_dot_operator': [
     (3, 10, 'error', "unknown operator '.GRT.'", [(3, 10, "did you mean '.GT.'?")]),
   ],

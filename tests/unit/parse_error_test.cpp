@@ -16,6 +16,28 @@ TEST(ParseError, MissingOperand) {
   EXPECT_EQ(ErrorsOf("Y = "), At("Y = ", 4, "expected expression"));
 }
 
+TEST(ParseError, ComparisonsDoNotChain) {
+  // One relational operator per level: the second .LT. is where the statement stops.
+  EXPECT_EQ(ErrorsOf("Y = A .LT. B .LT. C\n"),
+            "t.csmp:1:14: error: expected end of statement\n"
+            "    1 | Y = A .LT. B .LT. C\n"
+            "      |              ^\n");
+}
+
+TEST(ParseError, StarEqualsIsNoMultiplication) {
+  EXPECT_EQ(ErrorsOf("Y = A *= B\n"),
+            "t.csmp:1:7: error: expected end of statement\n"
+            "    1 | Y = A *= B\n"
+            "      |       ^\n");
+}
+
+TEST(ParseError, MissingSubscript) {
+  EXPECT_EQ(ErrorsOf("Z( ) = 1.0\n"),
+            "t.csmp:1:4: error: expected subscript\n"
+            "    1 | Z( ) = 1.0\n"
+            "      |    ^\n");
+}
+
 TEST(ParseError, MissingClosingParenthesis) {
   EXPECT_EQ(ErrorsOf("Y = (A + B"), At("Y = (A + B", 11, "expected ')'"));
   EXPECT_EQ(ErrorsOf("Y = F(A B)"), At("Y = F(A B)", 9, "expected ',' or ')'"));

@@ -100,6 +100,31 @@ TEST(ParseExpression, Calls) {
   EXPECT_EQ(Expr("A + F(X)**2"), "(A + (F[X] ** 2i))");
 }
 
+TEST(ParseExpression, OmittedArguments) {
+  EXPECT_EQ(Expr("F(,X)"), "F[<nil>, X]");
+  EXPECT_EQ(Expr("F(A,)"), "F[A, <nil>]");
+  EXPECT_EQ(Expr("F(,)"), "F[<nil>, <nil>]");
+  EXPECT_EQ(Expr("F( )"), "F[]");
+  EXPECT_EQ(Expr("F (A , , B)"), "F[A, <nil>, B]");
+}
+
+TEST(ParseExpression, NotRepeatsAndAppliesToAWholeComparison) {
+  EXPECT_EQ(Expr(".NOT..NOT.A"), "(.NOT. (.NOT. A))");
+  EXPECT_EQ(Expr(".NOT. A+B .GT. C"), "(.NOT. ((A + B) .GT. C))");
+}
+
+TEST(ParseExpression, AParenthesisedOperandStaysAnExpression) {
+  // Sema sees `(X)` as an Expression operand (the parenthesis as written), not as X.
+  ast::Expression e = As<ast::Assignment>(One("Y = (X)*2")).value;
+  ASSERT_EQ(e.rest.size(), 1u);
+  const auto* inner = boost::get<ast::x3::forward_ast<ast::Expression>>(&e.first.get());
+  ASSERT_NE(inner, nullptr);
+  EXPECT_EQ(Show(inner->get()), "X");
+  EXPECT_EQ(inner->get().loc.column, 6u);  // at X, inside the parenthesis
+  EXPECT_EQ(e.loc.column, 5u);             // at '('
+  EXPECT_EQ(e.rest[0].loc.column, 8u);     // at '*'
+}
+
 TEST(ParseExpression, LongNamesAndBlanks) {
   EXPECT_EQ(Expr("  VERYLONGNAME12 *  ( B1 + C ) "), "(VERYLONGNAME12 * (B1 + C))");
 }
