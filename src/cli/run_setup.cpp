@@ -130,7 +130,7 @@ int LoadDeck(const std::string& name, std::string text, const CommonArgs& args, 
     so.subprograms_failed = lib == nullptr;
   }
   // Analysis runs even after syntax errors, so that all independent errors show at once.
-  model = sema::Analyze(ast, diag, so);
+  model = sema::Analyze(std::move(ast), diag, so);
   if (library) *library = std::move(lib);
   if (diag.has_errors() || !model) return kExitDeckError;
   return kExitOk;

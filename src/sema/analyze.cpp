@@ -24,10 +24,31 @@ void CheckSubprogramNames(const Options& options, DiagnosticSink& diag) {
   }
 }
 
+/// Frees the trees of the assignments once CollectStatements has made the equations: no
+/// later pass reads them (the run blocks keep pointers to data and control cards only).
+void ReleaseAssignments(ast::Deck& deck) {
+  for (ast::Statement& st : deck.statements)
+    if (auto* a = boost::get<ast::Assignment>(&st.body.get())) *a = ast::Assignment{};
+}
+
+std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, DiagnosticSink& diag,
+                                 const Options& options);
+
 }  // namespace
 
 std::optional<Model> Analyze(const ast::Deck& parsed, DiagnosticSink& diag,
                              const Options& options) {
+  return AnalyzeDeck(parsed, nullptr, diag, options);
+}
+
+std::optional<Model> Analyze(ast::Deck&& parsed, DiagnosticSink& diag, const Options& options) {
+  return AnalyzeDeck(parsed, &parsed, diag, options);
+}
+
+namespace {
+
+std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, DiagnosticSink& diag,
+                                 const Options& options) {
   const int errors_before = diag.error_count();
   detail::Context ctx(diag, options);
   CheckSubprogramNames(options, diag);
@@ -41,11 +62,19 @@ std::optional<Model> Analyze(const ast::Deck& parsed, DiagnosticSink& diag,
   detail::DeclareTables(deck, ctx);
   detail::DeclareStorageOrder(deck, ctx);
   detail::CollectStatements(deck, ctx);
+  // The expanded copy is this function's own; the parsed deck, when the caller gave it up.
+  if (&deck == &expanded) {
+    ReleaseAssignments(expanded);
+  } else if (owned != nullptr) {
+    ReleaseAssignments(*owned);
+  }
   detail::ClassifySymbols(ctx);
   detail::SortSegments(ctx);
   detail::BuildRuns(ctx);
   if (diag.error_count() != errors_before) return std::nullopt;
   return std::move(ctx.model);
 }
+
+}  // namespace
 
 }  // namespace csmp::sema

@@ -45,5 +45,9 @@ struct Options {
 /// the model only when there were none (warnings do not stop it).
 std::optional<Model> Analyze(const ast::Deck& deck, DiagnosticSink& diag,
                              const Options& options = {});
+/// The same, for a deck the caller gives up: the expressions of its model statements are
+/// released as soon as they have been converted, so that the AST's trees and the model's
+/// do not both sit in memory through the sort (about half the peak of a large deck).
+std::optional<Model> Analyze(ast::Deck&& deck, DiagnosticSink& diag, const Options& options = {});
 
 }  // namespace csmp::sema
