@@ -21,22 +21,40 @@ namespace csmp::grammar {
 template <typename T>
 using symbols = x3::symbols_parser<boost::spirit::char_encoding::ascii, T>;
 
-/// An expression (kind 0) or '(' arguments ')' (kind 1), read by ExpressionReader.
-template <int kKind>
-struct expression_reader_parser : x3::parser<expression_reader_parser<kKind>> {
-  using attribute_type =
-      std::conditional_t<kKind == 0, ast::Expression, std::vector<ast::Expression>>;
+/// What an ExpressionReader primitive reads.
+enum class Reads { kExpression, kCallArgs, kSubscripts, kAssignment, kAssignmentShape };
+
+template <Reads kWhat>
+using reader_attribute = std::conditional_t<
+    kWhat == Reads::kExpression, ast::Expression,
+    std::conditional_t<kWhat == Reads::kAssignment, ast::Assignment,
+                       std::conditional_t<kWhat == Reads::kAssignmentShape, x3::unused_type,
+                                          std::vector<ast::Expression>>>>;
+
+/// One construct read by ExpressionReader, as an X3 primitive parser.
+template <Reads kWhat>
+struct expression_reader_parser : x3::parser<expression_reader_parser<kWhat>> {
+  using attribute_type = reader_attribute<kWhat>;
+  static bool const has_attribute = kWhat != Reads::kAssignmentShape;
   template <typename It, typename Ctx, typename RCtx, typename Attr>
   bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
     const ExpressionReader reader(last, x3::get<parse_state_tag>(ctx));
-    attribute_type value;
-    bool ok;
-    if constexpr (kKind == 0)
-      ok = reader.Expression(first, value);
-    else
-      ok = reader.CallArgs(first, value);
-    if (ok) Assign(attr, std::move(value));
-    return ok;
+    if constexpr (kWhat == Reads::kAssignmentShape) {
+      return reader.AssignmentShape(first);
+    } else {
+      attribute_type value;
+      bool ok;
+      if constexpr (kWhat == Reads::kExpression)
+        ok = reader.Expression(first, value);
+      else if constexpr (kWhat == Reads::kCallArgs)
+        ok = reader.CallArgs(first, value);
+      else if constexpr (kWhat == Reads::kSubscripts)
+        ok = reader.Subscripts(first, value);
+      else
+        ok = reader.Assignment(first, value);
+      if (ok) Assign(attr, std::move(value));
+      return ok;
+    }
   }
 };
 
@@ -49,8 +67,8 @@ const x3::rule<call_args_class, std::vector<ast::Expression>> call_args = "argum
 const expression_type expression = "expression";
 
 const auto identifier_def = identifier_token;
-const auto call_args_def = expression_reader_parser<1>{};
-const auto expression_def = expression_reader_parser<0>{};
+const auto call_args_def = expression_reader_parser<Reads::kCallArgs>{};
+const auto expression_def = expression_reader_parser<Reads::kExpression>{};
 
 BOOST_SPIRIT_DEFINE(identifier, call_args, expression)
 

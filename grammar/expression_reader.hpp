@@ -2,11 +2,12 @@
 // lowest first:
 //   .OR.  <  .AND.  <  .NOT.  <  relational  <  + - (binary and unary)  <  * /  <  **
 //
-// This is the expression grammar of csmp.ebnf. The statement grammar (X3) reaches it
-// through two primitives of expression_def.hpp, `expression` and `call_args`. It is
-// written by hand because the same grammar as X3 rules, seven levels deep with an
-// attribute built and moved at each, cost 15 000 machine instructions per expression
-// and a third of the whole front end (docs/performance.md).
+// This is the expression grammar of csmp.ebnf, with the assignment (targets '='
+// expression) and subscripts built on it. The statement grammar (X3) reaches it through
+// primitives of expression_def.hpp and statement_def.hpp. It is written by hand because
+// the same grammar as X3 rules, seven levels deep with an attribute built and moved at
+// each, cost 15 000 machine instructions per expression and a third of the whole front
+// end (docs/performance.md).
 //
 // What it keeps from the rules it replaces, exactly:
 // - The tree: each level is `operand (op operand)*` into one ast::Expression, and a
@@ -82,7 +83,96 @@ class ExpressionReader {
     return true;
   }
 
+  /// '(' subscript {',' subscript} ')' of an array element or TABLE item; false if no '('.
+  bool Subscripts(It& p, std::vector<ast::Expression>& out) const {
+    const It open = Skip(p);
+    if (!At(open, '(')) return false;
+    std::vector<ast::Expression> subscripts;
+    It q = open + 1;
+    for (;;) {
+      const It at = q;
+      ast::Expression e;
+      if (!Expression(q, e)) Fail(at, "subscript");
+      subscripts.push_back(std::move(e));
+      const It comma = Skip(q);
+      if (!At(comma, ',')) break;
+      q = comma + 1;
+    }
+    const It close = Skip(q);
+    if (!At(close, ')')) Fail(close, "')'");
+    p = close + 1;
+    out = std::move(subscripts);
+    return true;
+  }
+
+  /// Looks ahead, consuming nothing: NAME [(...)] {, NAME [(...)]} '=' and not '==', the
+  /// shape that makes a statement an assignment (PRINTX=1 assigns PRINTX; PARAM A=1 is a
+  /// data statement). The parentheses need only balance here.
+  bool AssignmentShape(It p) const {
+    for (;;) {
+      It n = Skip(p);
+      if (n == last_ || !IsAlpha(*n)) return false;
+      while (n != last_ && IsAlnum(*n)) ++n;
+      p = n;
+      if (It open = Skip(p), close; At(open, '(') && Balanced(open, close)) p = close;
+      const It comma = Skip(p);
+      if (!At(comma, ',')) break;
+      const It next = Skip(comma + 1);
+      if (next == last_ || !IsAlpha(*next)) break;
+      p = comma + 1;
+    }
+    const It eq = Skip(p);
+    return At(eq, '=') && !At(Skip(eq + 1), '=');
+  }
+
+  /// target {',' target} '=' expression, a target being NAME [subscripts].
+  bool Assignment(It& p, ast::Assignment& out) const {
+    ast::Assignment a;
+    It q = p;
+    for (;;) {
+      const It t = Skip(q);
+      if (t == last_ || !IsAlpha(*t)) break;
+      It e = t;
+      while (e != last_ && IsAlnum(*e)) ++e;
+      ast::Target target;
+      target.loc = target.name.loc = At(t);
+      target.name.name.assign(t, e);
+      Subscripts(e, target.subscripts);  // none without a '('
+      a.targets.push_back(std::move(target));
+      q = e;
+      // A ',' continues the list only before another name.
+      const It comma = Skip(q);
+      if (!At(comma, ',')) break;
+      const It next = Skip(comma + 1);
+      if (next == last_ || !IsAlpha(*next)) break;
+      q = comma + 1;
+    }
+    if (a.targets.empty()) return false;
+    const It eq = Skip(q);
+    if (!At(eq, '=')) Fail(eq, "'='");
+    It r = eq + 1;
+    if (!Expression(r, a.value)) Fail(eq + 1, "expression");
+    a.loc = At(Skip(p));
+    p = r;
+    out = std::move(a);
+    return true;
+  }
+
  private:
+  /// A group from `open` ('(') to its matching ')'; `close` is just past it.
+  bool Balanced(It open, It& close) const {
+    int depth = 0;
+    for (It i = open; i != last_; ++i) {
+      if (*i == '(') {
+        ++depth;
+      } else if (*i == ')' && --depth == 0) {
+        close = i + 1;
+        return true;
+      }
+    }
+    return false;
+  }
+
   [[noreturn]] static void Fail(It where, const char* which) {
     throw x3::expectation_failure<It>(where, which);
   }

@@ -76,11 +76,8 @@ inline const finish_relation_table finish_relation_sym;
 
 struct label_class : annotate_loc {};
 struct end_of_statement_class : annotate_loc {};
-struct balanced_class : annotate_loc {};
 struct assignment_shape_class : annotate_loc {};
-struct subscript_class : annotate_loc {};
 struct subscripts_class : annotate_loc {};
-struct target_class : annotate_loc {};
 struct assignment_class : annotate_loc {};
 struct bare_class : annotate_loc {};
 struct repeat_count_class : annotate_loc {};
@@ -129,11 +126,8 @@ using ast::Identifier;
 
 const x3::rule<label_class, unsigned> label = "statement number";
 const x3::rule<end_of_statement_class> end_of_statement = "end of statement";
-const x3::rule<balanced_class> balanced = "balanced parentheses";
 const x3::rule<assignment_shape_class> assignment_shape = "assignment";
-const x3::rule<subscript_class, Expression> subscript = "subscript";
 const x3::rule<subscripts_class, std::vector<Expression>> subscripts = "subscripts";
-const x3::rule<target_class, ast::Target> target = "name";
 const x3::rule<assignment_class, ast::Assignment> assignment = "assignment";
 const x3::rule<bare_class, ast::BareStatement> bare_statement = "statement";
 const x3::rule<repeat_count_class, unsigned> repeat_count = "repeat count";
@@ -180,16 +174,11 @@ const statement_type statement_rule = "statement";
 const auto label_def = x3::lexeme[x3::uint_ >> word_end >> !x3::ascii::lit('.')];
 const auto end_of_statement_def = x3::eoi;
 
-// --- assignment: Y = e, Y(I) = e, A, B = OUTSW(X, Y)
-const auto balanced_def = '(' >> *(balanced | (x3::ascii::char_ - '(' - ')')) >> ')';
-const auto assignment_shape_def = (identifier_token >> -balanced) % ',' >> x3::ascii::lit('=') >>
-                                  !x3::ascii::lit('=');
-// Each subscript an expectation of its own: an expectation on the list `expression % ','`
-// would be reported under the list parser's C++ type name.
-const auto subscript_def = expression;
-const auto subscripts_def = '(' > subscript > *(',' > subscript) > ')';
-const auto target_def = identifier >> (subscripts | x3::attr(std::vector<Expression>{}));
-const auto assignment_def = (target % ',') > '=' > expression;
+// --- assignment: Y = e, Y(I) = e, A, B = OUTSW(X, Y); subscripts also of data and TABLE
+// items (grammar/expression_reader.hpp)
+const auto assignment_shape_def = expression_reader_parser<Reads::kAssignmentShape>{};
+const auto subscripts_def = expression_reader_parser<Reads::kSubscripts>{};
+const auto assignment_def = expression_reader_parser<Reads::kAssignment>{};
 
 const auto bare_statement_def = Keyword(bare_keywords);
 
@@ -268,15 +257,15 @@ const auto body_def = (&assignment_shape >> assignment) | bare_statement | data_
 
 const auto statement_rule_def = (-label >> body) > end_of_statement;
 
-BOOST_SPIRIT_DEFINE(label, end_of_statement, balanced, assignment_shape, subscript, subscripts,
-                    target, assignment, bare_statement, repeat_count, data_value, data_values,
-                    plain_value, data_list, data_rhs, data_item, data_items, data_statement,
-                    list_item, list_items, list_statement, option_item, option_items,
-                    option_statement, text_statement, method_statement, relation, finish_item,
-                    finish_items, finish_statement, table_values, table_item, table_items,
-                    table_statement, function_pair, function_values, function_statement, names,
-                    header_inputs, header_statement, name_pair, name_pairs, rename_statement,
-                    call_statement, go_to, fortran_statement, body)
+BOOST_SPIRIT_DEFINE(label, end_of_statement, assignment_shape, subscripts, assignment,
+                    bare_statement, repeat_count, data_value, data_values, plain_value, data_list,
+                    data_rhs, data_item, data_items, data_statement, list_item, list_items,
+                    list_statement, option_item, option_items, option_statement, text_statement,
+                    method_statement, relation, finish_item, finish_items, finish_statement,
+                    table_values, table_item, table_items, table_statement, function_pair,
+                    function_values, function_statement, names, header_inputs, header_statement,
+                    name_pair, name_pairs, rename_statement, call_statement, go_to,
+                    fortran_statement, body)
 
 // statement_type's ID is statement_class, declared in statement.hpp.
 BOOST_SPIRIT_DEFINE(statement_rule)

@@ -5,6 +5,10 @@ namespace csmp {
 
 namespace {
 void AppendExpandingTabs(std::string_view line, std::string& out) {
+  if (line.find('\t') == std::string_view::npos) {  // most cards: copied whole
+    out.append(line);
+    return;
+  }
   const size_t begin = out.size();
   for (char c : line) {
     if (c == '\t') {
