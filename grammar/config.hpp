@@ -21,9 +21,9 @@ using iterator_type = std::string::const_iterator;
 /// leaves the first expectation failure. Reached through the X3 context
 /// (x3::with<parse_state_tag>), so the rules stay free of semantic actions.
 struct ParseState {
-  iterator_type begin;                           ///< start of LogicalStatement::text
-  const std::vector<SourceLoc>* locs = nullptr;  ///< LogicalStatement::locs
-  const std::string* raw = nullptr;              ///< LogicalStatement::raw (original case)
+  iterator_type begin;                ///< start of LogicalStatement::text
+  const PositionMap* locs = nullptr;  ///< LogicalStatement::locs
+  const std::string* raw = nullptr;   ///< LogicalStatement::raw (original case)
 
   bool failed = false;  ///< an expectation failed (set by the outermost rule's on_error)
   iterator_type where;  ///< position of the failure

@@ -26,6 +26,71 @@ struct SourceLoc {
   friend bool operator==(const SourceLoc&, const SourceLoc&) = default;
 };
 
+/// The deck position of each character of a text (a logical statement: cards joined),
+/// kept as runs of consecutive columns on one line: a card's characters are one run, so
+/// a statement costs about 20 bytes a card instead of 16 a character. Reads back exactly
+/// the positions pushed.
+class PositionMap {
+ public:
+  void push_back(SourceLoc loc) {
+    if (!runs_.empty()) {
+      SourceLoc next = runs_.back().loc;
+      next.column += static_cast<uint32_t>(size_ - runs_.back().offset);
+      if (next == loc) {
+        ++size_;
+        return;
+      }
+    }
+    runs_.push_back({static_cast<uint32_t>(size_), loc});
+    ++size_;
+  }
+  /// n positions in consecutive columns from `first` on, as a card's characters are.
+  void AppendColumns(SourceLoc first, size_t n) {
+    if (n == 0) return;
+    push_back(first);
+    size_ += n - 1;
+  }
+  /// The positions [begin, end) of `from`.
+  void Append(const PositionMap& from, size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) push_back(from[i]);
+  }
+
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  /// The position of character i (i < size()).
+  SourceLoc operator[](size_t i) const {
+    size_t r = runs_.size() - 1;
+    if (runs_[r].offset > i) {  // not in the last run: the run that starts at or before i
+      size_t lo = 0, hi = r;    // runs_[lo].offset <= i < runs_[hi].offset
+      while (hi - lo > 1) {
+        const size_t mid = (lo + hi) / 2;
+        (runs_[mid].offset <= i ? lo : hi) = mid;
+      }
+      r = lo;
+    }
+    SourceLoc loc = runs_[r].loc;
+    loc.column += static_cast<uint32_t>(i - runs_[r].offset);
+    return loc;
+  }
+  SourceLoc front() const { return (*this)[0]; }
+  SourceLoc back() const { return (*this)[size_ - 1]; }
+  /// Every position, one per character (for tests and small texts).
+  std::vector<SourceLoc> ToVector() const {
+    std::vector<SourceLoc> out;
+    out.reserve(size_);
+    for (size_t i = 0; i < size_; ++i) out.push_back((*this)[i]);
+    return out;
+  }
+
+ private:
+  struct Run {
+    uint32_t offset;  ///< the first character of the run
+    SourceLoc loc;    ///< its position; the next characters follow in the next columns
+  };
+  std::vector<Run> runs_;
+  size_t size_ = 0;
+};
+
 class SourceFile {
  public:
   /// Splits text into card images (tabs expanded, "\r\n" and "\n" ends).

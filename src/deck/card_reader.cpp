@@ -175,12 +175,7 @@ void Reader::Append(std::string_view part, uint32_t line, uint32_t first_col) {
   }
   pending_.raw.append(part);
   pending_.text.append(part);
-  // A statement's first card: room for it and the end position Flush adds, so that
-  // a one-card statement's vector is allocated once and no larger than it needs.
-  // (Later cards grow it geometrically: a reserve per card would be quadratic.)
-  if (pending_.locs.empty()) pending_.locs.reserve(part.size() + 1);
-  for (size_t i = 0; i < part.size(); ++i)
-    pending_.locs.push_back({file_id_, line, static_cast<uint32_t>(first_col + i)});
+  pending_.locs.AppendColumns({file_id_, line, first_col}, part.size());
 }
 
 void Reader::Flush() {
@@ -238,12 +233,12 @@ void Reader::SplitAndEmit(LogicalStatement st) {
         std::string prefix = first + " ";
         piece.text = prefix;
         piece.raw = prefix;
-        piece.locs.assign(prefix.size(), st.locs[b]);
+        for (size_t k = 0; k < prefix.size(); ++k) piece.locs.push_back(st.locs[b]);
       }
     }
     piece.text.append(st.text, b, e - b);
     piece.raw.append(st.raw, b, e - b);
-    piece.locs.insert(piece.locs.end(), st.locs.begin() + b, st.locs.begin() + e);
+    piece.locs.Append(st.locs, b, e);
     SourceLoc end = st.locs[e > 0 ? e - 1 : 0];
     end.column += 1;
     piece.locs.push_back(end);

@@ -23,9 +23,9 @@ namespace csmp::deck {
 
 /// One statement as the parser sees it, with the deck position of every character.
 struct LogicalStatement {
-  std::string text;             ///< upper-cased outside '...' strings, cards joined by one blank
-  std::string raw;              ///< same length as text, original case (TITLE and LABEL text)
-  std::vector<SourceLoc> locs;  ///< locs[i] is the position of text[i]; one extra entry for the end
+  std::string text;  ///< upper-cased outside '...' strings, cards joined by one blank
+  std::string raw;   ///< same length as text, original case (TITLE and LABEL text)
+  PositionMap locs;  ///< locs[i] is the position of text[i]; one extra entry for the end
   /// A card of this statement had invalid bytes (already reported): the parser
   /// then reports nothing more about it, so one cause gives one error.
   bool damaged = false;

@@ -24,13 +24,6 @@ void CheckSubprogramNames(const Options& options, DiagnosticSink& diag) {
   }
 }
 
-/// Frees the trees of the assignments once CollectStatements has made the equations: no
-/// later pass reads them (the run blocks keep pointers to data and control cards only).
-void ReleaseAssignments(ast::Deck& deck) {
-  for (ast::Statement& st : deck.statements)
-    if (auto* a = boost::get<ast::Assignment>(&st.body.get())) *a = ast::Assignment{};
-}
-
 std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, DiagnosticSink& diag,
                                  const Options& options);
 
@@ -61,13 +54,8 @@ std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, Diag
   detail::DeclareArrays(deck, ctx);
   detail::DeclareTables(deck, ctx);
   detail::DeclareStorageOrder(deck, ctx);
-  detail::CollectStatements(deck, ctx);
   // The expanded copy is this function's own; the parsed deck, when the caller gave it up.
-  if (&deck == &expanded) {
-    ReleaseAssignments(expanded);
-  } else if (owned != nullptr) {
-    ReleaseAssignments(*owned);
-  }
+  detail::CollectStatements(deck, ctx, &deck == &expanded ? &expanded : owned);
   detail::ClassifySymbols(ctx);
   detail::SortSegments(ctx);
   detail::BuildRuns(ctx);

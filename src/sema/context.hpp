@@ -200,7 +200,9 @@ void DeclareTables(const ast::Deck& deck, Context& ctx);
 /// SymbolIds, and with them the storage FORTRAN arrays rely on, follow definitions.
 void DeclareStorageOrder(const ast::Deck& deck, Context& ctx);
 /// Segments, model statements, END blocks; reports out-of-sequence and unsupported statements.
-void CollectStatements(const ast::Deck& deck, Context& ctx);
+/// `owned`, when not null, is `deck` itself, given up by the caller: each assignment's
+/// tree is freed as soon as it has been converted.
+void CollectStatements(const ast::Deck& deck, Context& ctx, ast::Deck* owned = nullptr);
 /// Symbol kinds; double definitions, system assignments, undefined names, segment reads.
 void ClassifySymbols(Context& ctx);
 /// Sorted INITIAL and DYNAMIC, procedural TERMINAL, integrators; algebraic loops.

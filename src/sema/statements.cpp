@@ -30,11 +30,19 @@ class Collector {
  public:
   explicit Collector(Context& ctx) : ctx_(ctx) { ctx_.blocks.emplace_back(); }
 
-  void Run(const ast::Deck& deck) {
+  void Run(const ast::Deck& deck, ast::Deck* owned) {
     // Most statements make one equation: one allocation instead of a doubling
     // vector's slack (an equation is several hundred bytes).
     ctx_.equations.reserve(deck.statements.size());
-    for (const ast::Statement& st : deck.statements) Statement(st);
+    for (size_t i = 0; i < deck.statements.size(); ++i) {
+      Statement(deck.statements[i]);
+      // An assignment is done with once converted (the run blocks keep pointers to data
+      // and control cards only): its tree goes now, so that the deck's trees and the
+      // equations' are never both whole in memory.
+      if (owned == nullptr) continue;
+      if (auto* a = boost::get<ast::Assignment>(&owned->statements[i].body.get()))
+        *a = ast::Assignment{};
+    }
     UnclosedLoop();
     if (proc_.open()) CloseBlock(proc_.open_loc());
     AddHiddenStates();
@@ -880,6 +888,8 @@ void DeclareTables(const ast::Deck& deck, Context& ctx) {
   }
 }
 
-void CollectStatements(const ast::Deck& deck, Context& ctx) { Collector(ctx).Run(deck); }
+void CollectStatements(const ast::Deck& deck, Context& ctx, ast::Deck* owned) {
+  Collector(ctx).Run(deck, owned);
+}
 
 }  // namespace csmp::sema::detail

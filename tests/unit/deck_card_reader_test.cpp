@@ -150,7 +150,7 @@ TEST_F(CardReaderTest, ContinuationAcrossThreeCards) {
       Loc(2, 4),  Loc(2, 5),  Loc(2, 6),  Loc(2, 8),   // joining blank: card 2's "..."
       Loc(3, 3),  Loc(3, 4),                           // end
   };
-  EXPECT_EQ(s.locs, want);
+  EXPECT_EQ(s.locs.ToVector(), want);
   EXPECT_TRUE(sink_.diagnostics().empty()) << Rendered();
 }
 
