@@ -1,6 +1,7 @@
 // SourceFile: line splitting, line ends, tab expansion; SourceSet ids.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -103,6 +104,49 @@ TEST(SourceLoc, ValidMeansALine) {
   EXPECT_TRUE((SourceLoc{0, 1, 0}.valid()));
   EXPECT_EQ((SourceLoc{1, 2, 3}), (SourceLoc{1, 2, 3}));
   EXPECT_NE((SourceLoc{1, 2, 3}), (SourceLoc{1, 2, 4}));
+}
+
+TEST(PositionMap, ReadsBackEveryPositionPushed) {
+  // Runs of columns, a repeated position, a jump back, another line, file and expansion:
+  // whatever was pushed comes back, character by character.
+  std::vector<SourceLoc> pushed;
+  for (uint32_t c = 4; c < 20; ++c) pushed.push_back({0, 1, c});
+  pushed.push_back({0, 1, 70});  // the '...' a joining blank stands for
+  pushed.push_back({0, 1, 70});
+  for (uint32_t c = 7; c < 9; ++c) pushed.push_back({0, 2, c});
+  pushed.push_back({0, 2, 3});
+  pushed.push_back({1, 2, 4});
+  pushed.push_back({1, 2, 5, 9});
+  std::mt19937 random(7);
+  auto below = [&](uint32_t n) { return static_cast<uint32_t>(random() % n); };
+  for (int i = 0; i < 2000; ++i) {
+    const SourceLoc last = pushed.back();
+    if (below(4) == 0)
+      pushed.push_back({below(2), below(50) + 1, below(80) + 1, below(2)});
+    else
+      pushed.push_back({last.file, last.line, last.column + 1, last.expansion});
+  }
+  PositionMap map;
+  for (const SourceLoc& loc : pushed) map.push_back(loc);
+  ASSERT_EQ(map.size(), pushed.size());
+  EXPECT_EQ(map.ToVector(), pushed);
+  EXPECT_EQ(map.front(), pushed.front());
+  EXPECT_EQ(map.back(), pushed.back());
+  PositionMap part;
+  part.Append(map, 10, 30);
+  EXPECT_EQ(part.ToVector(), std::vector<SourceLoc>(pushed.begin() + 10, pushed.begin() + 30));
+}
+
+TEST(PositionMap, ACardIsOneColumnRun) {
+  PositionMap map;
+  map.AppendColumns({0, 3, 5}, 60);
+  map.push_back({0, 3, 65});  // the end, one past the last character: the same run
+  EXPECT_EQ(map.size(), 61u);
+  EXPECT_EQ(map[0], (SourceLoc{0, 3, 5}));
+  EXPECT_EQ(map[59], (SourceLoc{0, 3, 64}));
+  EXPECT_EQ(map[60], (SourceLoc{0, 3, 65}));
+  map.AppendColumns({0, 4, 1}, 0);  // nothing
+  EXPECT_EQ(map.size(), 61u);
 }
 
 }  // namespace
