@@ -325,12 +325,23 @@ class ExpressionReader {
       return true;
     }
     if (*t != '(') return false;
+    // '(' expression ')': the expression as Expression() makes it, kept as an Expression
+    // operand. Read at the lowest level directly, so that an inner level with operators
+    // keeps the node it already has rather than being moved out of it and wrapped again.
     It r = t + 1;
-    ast::Expression inner;
-    if (!Expression(r, inner)) Fail(t + 1, "expression");
+    ast::Operand inner;
+    if (!Or(r, inner)) Fail(t + 1, "expression");
     const It close = Skip(r);
     if (!At(close, ')')) Fail(close, "')'");
-    out = Node(std::move(inner));
+    if (auto* e = boost::get<x3::forward_ast<ast::Expression>>(&inner.get())) {
+      e->get().loc = At(Skip(t + 1));
+      out = std::move(inner);
+    } else {
+      ast::Expression wrapped;
+      wrapped.first = std::move(inner);
+      wrapped.loc = At(Skip(t + 1));
+      out = Node(std::move(wrapped));
+    }
     p = close + 1;
     return true;
   }

@@ -93,27 +93,33 @@ class Converter {
   Converter(Context& ctx, std::vector<Use>& uses) : ctx_(ctx), uses_(uses) {}
 
   std::optional<Expr> Expression(const ast::Expression& e) {
-    std::vector<std::optional<Expr>> items;
-    items.reserve(e.rest.size() + 1);
-    items.push_back(Operand(e.first, e.loc));
     bool all_pow = !e.rest.empty();
-    for (const ast::Operation& o : e.rest) {
-      items.push_back(Operand(o.operand, o.loc));
-      all_pow = all_pow && o.op == ast::OpCode::kPow;
-    }
-    for (const auto& it : items) {
-      if (!it) return std::nullopt;
-    }
-    if (all_pow) {  // A**B**C = A**(B**C)
-      Expr acc = std::move(*items.back());
-      for (size_t i = e.rest.size(); i-- > 0;) {
-        acc = Binary(Op::kPow, std::move(*items[i]), std::move(acc), e.rest[i].loc);
+    for (const ast::Operation& o : e.rest) all_pow = all_pow && o.op == ast::OpCode::kPow;
+    if (!all_pow) {
+      // Left to right, folded as it goes; every operand is converted even after one
+      // failed, so that each reports its own errors.
+      std::optional<Expr> acc = Operand(e.first, e.loc);
+      for (const ast::Operation& o : e.rest) {
+        std::optional<Expr> rhs = Operand(o.operand, o.loc);
+        if (acc && rhs) {
+          acc = Binary(ToOp(o.op), std::move(*acc), std::move(*rhs), o.loc);
+        } else {
+          acc.reset();
+        }
       }
       return acc;
     }
-    Expr acc = std::move(*items[0]);
-    for (size_t i = 0; i < e.rest.size(); ++i) {
-      acc = Binary(ToOp(e.rest[i].op), std::move(acc), std::move(*items[i + 1]), e.rest[i].loc);
+    std::vector<std::optional<Expr>> items;
+    items.reserve(e.rest.size() + 1);
+    items.push_back(Operand(e.first, e.loc));
+    for (const ast::Operation& o : e.rest) items.push_back(Operand(o.operand, o.loc));
+    for (const auto& it : items) {
+      if (!it) return std::nullopt;
+    }
+    // A**B**C = A**(B**C)
+    Expr acc = std::move(*items.back());
+    for (size_t i = e.rest.size(); i-- > 0;) {
+      acc = Binary(Op::kPow, std::move(*items[i]), std::move(acc), e.rest[i].loc);
     }
     return acc;
   }
