@@ -500,7 +500,14 @@ class Collector {
   /// same switch rule, and two ordinary equations for the sort.
   void SeveralOutputs(const ast::Assignment& a, SourceLoc loc) {
     const ast::Call* call = SoleCall(a.value);
-    const BuiltinInfo* b = call != nullptr ? FindBuiltin(call->function.name) : nullptr;
+    if (call == nullptr) {
+      ctx_.diag.Error(loc,
+                      "several targets need a block with several outputs, as in Y1, Y2 = "
+                      "OUTSW(X1, X2) or a MACRO with several outputs: this right-hand side "
+                      "has one value");
+      return;
+    }
+    const BuiltinInfo* b = FindBuiltin(call->function.name);
     if (b == nullptr) return Unsupported(loc, "several assignment targets");
     SourceLoc cloc = call->function.loc.valid() ? call->function.loc : loc;
     size_t outputs = b->kind == BuiltinKind::Outputs2 ? 2 : 1;

@@ -52,12 +52,23 @@ TEST_F(StatementTest, UnsupportedStatementsAreNamed) {
   Analyze(
       "TIMER FINTIM=1.0\n"
       "PREPARE Y\n"
-      "P, Q = 2.0\n"
+      "P, Q = UNKNWN(2.0)\n"
       "Y = 1.0\n"
       "END\n");
   EXPECT_FALSE(model_);
   EXPECT_EQ(Messages(),
             (Lines{"deck.csmp:3:1: error: not supported yet: several assignment targets"}));
+}
+
+TEST_F(StatementTest, SeveralTargetsNeedABlockWithSeveralOutputs) {
+  Analyze(
+      "TIMER FINTIM=1.0\n"
+      "P, Q = 2.0*TIME\n"
+      "END\n");
+  EXPECT_FALSE(model_);
+  EXPECT_EQ(Messages(), (Lines{"deck.csmp:2:1: error: several targets need a block with several "
+                               "outputs, as in Y1, Y2 = OUTSW(X1, X2) or a MACRO with several "
+                               "outputs: this right-hand side has one value"}));
 }
 
 TEST_F(StatementTest, FortranStatementsAndNumbers) {
