@@ -126,10 +126,17 @@ std::string StepLimitConflict(const sema::Timer& given, const ResolvedTimer& r) 
 }
 
 // The position of the first of `names` the timer has a value for; a --set value has no
-// position, and `why` then starts with the option that gave it. The END card when none
+// position, and `why` then starts with the option that gave it. A --set value comes
+// first: the command line changed a deck that did without it. The END card when none
 // is given.
 SourceLoc WhereGiven(const sema::Timer& t, const sema::RunSpec& run,
                      std::initializer_list<const char*> names, std::string& why) {
+  for (const char* name : names) {
+    auto it = t.locs.find(name);
+    if (it == t.locs.end() || it->second.valid()) continue;
+    why = fmt::format("--set {}: {}", name, why);
+    return it->second;
+  }
   for (const char* name : names) {
     auto it = t.locs.find(name);
     if (it == t.locs.end()) continue;

@@ -288,6 +288,12 @@ C.update({
        '    3 |    Y = INTGRL(1.0, -Y + 1.0E80*K*0.0)', '      |                         ^']),
   'compat_set_beyond_short_float': (f'run {D} --compat 360 --set K=1E80', 64,
                                     [f'csmp: error: --set K = 1e+80 {S360}']),
+  # The deck's PRDEL is fine: the command line's FINTIM makes the output times too many,
+  # so the error is the command line's.
+  'set_fintim_too_many_output_times': (
+      f'run {D} --set FINTIM=1E80', 64,
+      ['csmp: error: --set FINTIM: FINTIM 1e+80 with PRDEL 0.5 and OUTDEL 0.5 asks for more '
+       'than 10000000 output times (2e+80)']),
   'set_twice': (f'run {D} --set K=1 --set k=2', 64,
                 ['csmp: error: --set gives K twice (K=1 and k=2): give it once, or sweep it with '
                  '--sweep K=v1,v2 for one run per value']),
