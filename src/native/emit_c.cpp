@@ -4,6 +4,7 @@
 // is a call back into the interpreter for that one instruction, so it means exactly what it
 // means interpreted. Only jumps cannot be handed back one at a time: a block with procedural
 // code or an implicit loop stays interpreted as a whole.
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -66,15 +67,15 @@ const char* Function(Opcode op) {
 bool Binary(Opcode op) { return op == Opcode::kPow || op == Opcode::kPowI || op == Opcode::kAtan2; }
 
 /// Appends the C statement of `in`; false when the instruction is not covered.
-bool Statement(const Instr& in, std::string& out) {
+bool Statement(const Instr& in, fmt::memory_buffer& out) {
   if (in.m >= 0) return false;  // a switch of DYNAMIC: its mode is the runtime's
   const int d = in.dst, a = in.a, b = in.b;
   auto arith = [&](char op) {
-    fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] {} s[{}];\n", d, a, op, b);
+    fmt::format_to(fmt::appender(out), FMT_COMPILE("  s[{}] = s[{}] {} s[{}];\n"), d, a, op, b);
   };
   switch (in.op) {
     case Opcode::kMov:
-      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}];\n", d, a);
+      fmt::format_to(fmt::appender(out), FMT_COMPILE("  s[{}] = s[{}];\n"), d, a);
       return true;
     case Opcode::kAdd:
       arith('+');
@@ -89,37 +90,37 @@ bool Statement(const Instr& in, std::string& out) {
       arith('/');
       return true;
     case Opcode::kNeg:
-      fmt::format_to(std::back_inserter(out), "  s[{}] = -s[{}];\n", d, a);
+      fmt::format_to(fmt::appender(out), "  s[{}] = -s[{}];\n", d, a);
       return true;
     case Opcode::kEq:
     case Opcode::kNe:
-      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] {} s[{}] ? 1.0 : 0.0;\n", d, a,
+      fmt::format_to(fmt::appender(out), "  s[{}] = s[{}] {} s[{}] ? 1.0 : 0.0;\n", d, a,
                      in.op == Opcode::kEq ? "==" : "!=", b);
       return true;
     case Opcode::kAnd:
     case Opcode::kOr:
-      fmt::format_to(std::back_inserter(out), "  s[{}] = (s[{}] != 0 {} s[{}] != 0) ? 1.0 : 0.0;\n",
-                     d, a, in.op == Opcode::kAnd ? "&&" : "||", b);
+      fmt::format_to(fmt::appender(out), "  s[{}] = (s[{}] != 0 {} s[{}] != 0) ? 1.0 : 0.0;\n", d,
+                     a, in.op == Opcode::kAnd ? "&&" : "||", b);
       return true;
     case Opcode::kNot:
-      fmt::format_to(std::back_inserter(out), "  s[{}] = s[{}] == 0 ? 1.0 : 0.0;\n", d, a);
+      fmt::format_to(fmt::appender(out), "  s[{}] = s[{}] == 0 ? 1.0 : 0.0;\n", d, a);
       return true;
     case Opcode::kMax:
     case Opcode::kMin: {
       const char* f = in.op == Opcode::kMax ? "fmax" : "fmin";
-      fmt::format_to(std::back_inserter(out), "  {{ double m = s[{}];", a);
+      fmt::format_to(fmt::appender(out), "  {{ double m = s[{}];", a);
       for (int i = 1; i < b; ++i)
-        fmt::format_to(std::back_inserter(out), " m = {}(m, s[{}]);", f, a + i);
-      fmt::format_to(std::back_inserter(out), " s[{}] = m; }}\n", d);
+        fmt::format_to(fmt::appender(out), " m = {}(m, s[{}]);", f, a + i);
+      fmt::format_to(fmt::appender(out), " s[{}] = m; }}\n", d);
       return true;
     }
     case Opcode::kDim:
-      fmt::format_to(std::back_inserter(out),
+      fmt::format_to(fmt::appender(out),
                      "  {{ const double x = s[{}], y = s[{}]; s[{}] = x > y ? x - y : 0.0; }}\n", a,
                      b, d);
       return true;
     case Opcode::kMod:
-      fmt::format_to(std::back_inserter(out),
+      fmt::format_to(fmt::appender(out),
                      "  {{ const double x = s[{}], y = s[{}]; s[{}] = x - trunc(x / y) * y; }}\n",
                      a, b, d);
       return true;
@@ -129,9 +130,9 @@ bool Statement(const Instr& in, std::string& out) {
   const char* f = Function(in.op);
   if (f == nullptr) return false;  // handed back to the interpreter
   if (Binary(in.op))
-    fmt::format_to(std::back_inserter(out), "  s[{}] = {}(s[{}], s[{}]);\n", d, f, a, b);
+    fmt::format_to(fmt::appender(out), "  s[{}] = {}(s[{}], s[{}]);\n", d, f, a, b);
   else
-    fmt::format_to(std::back_inserter(out), "  s[{}] = {}(s[{}]);\n", d, f, a);
+    fmt::format_to(fmt::appender(out), "  s[{}] = {}(s[{}]);\n", d, f, a);
   return true;
 }
 
@@ -209,9 +210,12 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
     why = "it has procedural code (a PROCEDURE or NOSORT section)";
     return std::nullopt;
   }
-  std::string out =
-      fmt::format("/* csmp: native code of a block of {} instructions */\n", block.code.size());
-  out += kPrologue;
+  // Into a memory buffer through fmt::appender: chain-10000's 90 000 instructions make about
+  // 2.5 MB of C on every run (the source is what the cache key hashes).
+  fmt::memory_buffer out;
+  fmt::format_to(fmt::appender(out), "/* csmp: native code of a block of {} instructions */\n",
+                 block.code.size());
+  out.append(std::string_view(kPrologue));
   constexpr const char* kParams = "double* s, const void* b, void* rt, csmp_step step";
   size_t parts = 0;
   for (size_t pc = 0; pc < block.code.size(); ++pc) {
@@ -226,19 +230,20 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
       return std::nullopt;
     }
     if (pc % kPart == 0) {
-      if (pc > 0) out += "}\n";
-      fmt::format_to(std::back_inserter(out),
+      if (pc > 0) out.append(std::string_view("}\n"));
+      fmt::format_to(fmt::appender(out),
                      "__attribute__((noinline)) static void csmp_part{}({}) {{\n", parts++,
                      kParams);
     }
-    if (!Statement(in, out)) fmt::format_to(std::back_inserter(out), "  step(b, {}, s, rt);\n", pc);
+    if (!Statement(in, out))
+      fmt::format_to(fmt::appender(out), FMT_COMPILE("  step(b, {}, s, rt);\n"), pc);
   }
-  if (parts > 0) out += "}\n";
-  fmt::format_to(std::back_inserter(out), "void csmp_block({}) {{\n", kParams);
+  if (parts > 0) out.append(std::string_view("}\n"));
+  fmt::format_to(fmt::appender(out), "void csmp_block({}) {{\n", kParams);
   for (size_t i = 0; i < parts; ++i)
-    fmt::format_to(std::back_inserter(out), "  csmp_part{}(s, b, rt, step);\n", i);
-  out += "}\n";
-  return out;
+    fmt::format_to(fmt::appender(out), "  csmp_part{}(s, b, rt, step);\n", i);
+  out.append(std::string_view("}\n"));
+  return fmt::to_string(out);
 }
 
 }  // namespace csmp::native
