@@ -27,7 +27,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
-# SUNDIALS: Debian's own source built at -O2 by scripts/build-sundials.sh when it is there
+# SUNDIALS: Debian's own source built at -O3 by scripts/build-sundials.sh when it is there
 # (Debian's libsundials-dev is compiled without optimisation; docs/performance.md), else
 # Debian's shared libraries. Same version, same results; only the speed differs.
 set(CSMP_SUNDIALS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build-deps/sundials"
@@ -54,7 +54,7 @@ if(_csmp_sundials_tree_ok)
   set(SUNDIALS_DIR "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials" CACHE PATH "" FORCE)
   find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ${_csmp_sundials_components} CONFIG
                PATHS "${CSMP_SUNDIALS_DIR}/lib/cmake/sundials" NO_DEFAULT_PATH)
-  set(CSMP_SUNDIALS_BUILD "-O2 static build of Debian's source (${CSMP_SUNDIALS_DIR})")
+  set(CSMP_SUNDIALS_BUILD "-O3 static build of Debian's source (${CSMP_SUNDIALS_DIR})")
 else()
   # The cached path may still name the optimised tree: it was removed since the last
   # configure, or it is unusable now (built before KLU was enabled).

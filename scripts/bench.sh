@@ -4,7 +4,7 @@
 #   scripts/bench.sh [ratios|frontend|decks]... [REGEX]
 #
 #   ratios    csmp against the hand-written C++ peer of ../shared/bench/cpp, built here
-#             against the same -O2 SUNDIALS (build-deps/sundials), every row of the
+#             against the same -O3 SUNDIALS (build-deps/sundials), every row of the
 #             ratio table in docs/performance.md measured side by side: the two whole
 #             processes alternate, run after run, and the table gives the medians and
 #             the median of the per-pair ratios (bench/alternate.cpp)
@@ -50,12 +50,14 @@ trap 'rm -rf "$tmp"' EXIT
 build_peer() {
   local sun=build-deps/sundials
   [[ -f "$sun/lib/libsundials_cvode.a" ]] || {
-    echo "bench.sh: no -O2 SUNDIALS in $sun (scripts/build-sundials.sh makes it)" >&2
+    echo "bench.sh: no optimised SUNDIALS in $sun (scripts/build-sundials.sh makes it)" >&2
     return 1
   }
   [[ -f "$peer_src/peer_cvode.cpp" ]] || { echo "bench.sh: no $peer_src/peer_cvode.cpp" >&2; return 1; }
-  if [[ ! -x "$out/peer_cvode_o2" || "$peer_src/peer_cvode.cpp" -nt "$out/peer_cvode_o2" ]]; then
-    # As ../shared/bench/cpp/CMakeLists.txt builds peer_cvode_o2: -O2, static -O2 SUNDIALS.
+  if [[ ! -x "$out/peer_cvode_o2" || "$peer_src/peer_cvode.cpp" -nt "$out/peer_cvode_o2" ||
+        "$sun/.csmp-sundials-version" -nt "$out/peer_cvode_o2" ]]; then
+    # As ../shared/bench/cpp/CMakeLists.txt builds peer_cvode_o2 (-O2, static SUNDIALS), but
+    # linked to csmp's own SUNDIALS (build-deps, -O3), so that both use the same library.
     g++ -O2 -std=c++17 -isystem "$sun/include" "$peer_src/peer_cvode.cpp" -o "$out/peer_cvode_o2" \
       "$sun"/lib/libsundials_{cvode,arkode,sunnonlinsolfixedpoint,sunnonlinsolnewton}.a \
       "$sun"/lib/libsundials_{sunlinsoldense,sunmatrixdense,nvecserial,generic}.a -lm
@@ -81,7 +83,7 @@ machine_line() {
   echo "machine: $(nproc) cores (${cpu:-unknown CPU}), Debian $(cat /etc/debian_version 2>/dev/null || echo ?)," \
     "kernel $(uname -r); $("$csmp" --version), g++ $(g++ -dumpfullversion)," \
     "SUNDIALS $(sed -n 's/^#define SUNDIALS_VERSION "\(.*\)"/\1/p' \
-      build-deps/sundials/include/sundials/sundials_config.h) -O2 (build-deps); $(date -u '+%Y-%m-%d %H:%M UTC')"
+      build-deps/sundials/include/sundials/sundials_config.h) -O3 (build-deps); $(date -u '+%Y-%m-%d %H:%M UTC')"
 }
 
 ratios() {
@@ -183,7 +185,7 @@ decks_section() {
 
 for section in "${sections[@]}"; do
   case "$section" in
-    ratios) echo "== csmp / hand-written C++ on SUNDIALS -O2"; ratios ;;
+    ratios) echo "== csmp / hand-written C++ on the same SUNDIALS (-O3)"; ratios ;;
     frontend) echo "== front end: csmp check on generated chain decks"; scripts/bench-frontend.sh "$csmp" ;;
     decks) echo "== benchmark decks, with their reference check"; decks_section ;;
   esac

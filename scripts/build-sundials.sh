@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Builds SUNDIALS (CVODE, ARKODE; serial; static; with the KLU sparse linear solver) with
-# -O2 from Debian 12's own source package into build-deps/sundials, where CMakeLists.txt
+# -O3 from Debian 12's own source package into build-deps/sundials, where CMakeLists.txt
 # finds it. KLU itself is Debian's libsuitesparse-dev (scripts/setup.sh installs it).
 #
 # Why: Debian 12's libsundials-dev (6.4.1+dfsg1-3) is compiled without optimisation (its
 # CMake build type was empty, so no -O flag), and SUNDIALS' vector kernels run 1.3-3.7x
-# slower than the same source at -O2 (docs/performance.md). The source is Debian's, the
-# version is Debian's: only the compiler flags differ.
+# slower than the same source at -O2 (docs/performance.md). -O3, not -O2: GCC 12 vectorises
+# the element-wise vector kernels (N_VLinearSum's y += a*x) only at -O3, which takes a
+# further 20-38 % off a run of 2 000 states; the same IEEE operations on each element and no
+# reassociated sums (no -ffast-math), so every result is the same to the bit. The source is
+# Debian's, the version is Debian's: only the compiler flags differ.
 #
 # The static libraries are position-independent: the Python module (a shared object,
 # docs/python.md) links them. SUNDIALS' build makes its static objects so already (the
@@ -35,7 +38,7 @@ if [[ -z "$version" ]]; then
   exit 1
 fi
 # The build's revision: bump it whenever the configure options below change.
-want="$version+csmp2-klu"
+want="$version+csmp3-klu-o3"
 klu_include=/usr/include/suitesparse
 klu_libdir=/usr/lib/x86_64-linux-gnu
 if [[ ! -f "$klu_include/klu.h" ]]; then
@@ -43,7 +46,7 @@ if [[ ! -f "$klu_include/klu.h" ]]; then
   exit 1
 fi
 if [[ -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; then
-  log "build-deps/sundials already holds SUNDIALS $want at -O2 (KLU); nothing to do"
+  log "build-deps/sundials already holds SUNDIALS $want at -O3 (KLU); nothing to do"
   exit 0
 fi
 
@@ -89,9 +92,9 @@ tar -C "$work" -xf "$orig"
 src=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'sundials-*' | head -n 1)
 [[ -n "$src" ]] || fallback "the orig tarball has no sundials-* folder"
 
-log "building SUNDIALS $version (CVODE, ARKODE, KLU) with -O2 into build-deps/sundials"
+log "building SUNDIALS $version (CVODE, ARKODE, KLU) with -O3 into build-deps/sundials"
 cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG" -DCMAKE_INSTALL_PREFIX="$work/install" \
+  -DCMAKE_C_FLAGS_RELEASE="-O3 -DNDEBUG" -DCMAKE_INSTALL_PREFIX="$work/install" \
   -DCMAKE_INSTALL_LIBDIR=lib -DBUILD_SHARED_LIBS=OFF -DBUILD_STATIC_LIBS=ON \
   -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
   -DBUILD_ARKODE=ON -DBUILD_CVODE=ON -DBUILD_CVODES=OFF -DBUILD_IDA=OFF -DBUILD_IDAS=OFF \
@@ -110,4 +113,4 @@ rm -rf "$prefix.old"
 [[ -d "$prefix" ]] && mv "$prefix" "$prefix.old"
 mv "$work/install" "$prefix"
 rm -rf "$prefix.old"
-log "done: build-deps/sundials (SUNDIALS $want, -O2, static)"
+log "done: build-deps/sundials (SUNDIALS $want, -O3, static)"

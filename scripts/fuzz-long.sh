@@ -29,7 +29,7 @@ if lsan_works; then leaks=1; fi
 # a loaded machine (inputs that run in 0.1 s reported as timeouts). The limit is for the input.
 export ASAN_OPTIONS="detect_leaks=${leaks}:abort_on_error=0:strict_string_checks=1:quarantine_size_mb=32"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-# The -O2 SUNDIALS tree as setup.sh leaves it (idempotent; rebuilt when its build changed).
+# The -O3 SUNDIALS tree as setup.sh leaves it (idempotent; rebuilt when its build changed).
 scripts/build-sundials.sh >&2
 cxx=$(compiler_arg "$dir" clang++-14) || exit 1
 cmake -S "$root" -B "$dir" -G Ninja "$cxx" \

@@ -3,7 +3,7 @@
 #
 # Idempotent: when every package is already installed it touches nothing (no
 # apt-get at all), so a second run is instant. Run as root, or as a user who may
-# use sudo. Everything it does is said on stderr. Last it builds SUNDIALS at -O2 from
+# use sudo. Everything it does is said on stderr. Last it builds SUNDIALS at -O3 from
 # Debian's source package into build-deps/ (scripts/build-sundials.sh), also idempotent.
 set -euo pipefail
 
@@ -58,7 +58,7 @@ for pkg in "${PACKAGES[@]}"; do
   fi
 done
 
-# Then SUNDIALS at -O2 from Debian's own source package (scripts/build-sundials.sh): Debian's
+# Then SUNDIALS at -O3 from Debian's own source package (scripts/build-sundials.sh): Debian's
 # libsundials-dev is unoptimised. Idempotent too; without network it keeps Debian's build.
 optimised_sundials() { "$(dirname "$0")/build-sundials.sh"; }
 
