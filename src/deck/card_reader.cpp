@@ -233,7 +233,7 @@ void Reader::SplitAndEmit(LogicalStatement st) {
         std::string prefix = first + " ";
         piece.text = prefix;
         piece.raw = prefix;
-        for (size_t k = 0; k < prefix.size(); ++k) piece.locs.push_back(st.locs[b]);
+        for (size_t j = 0; j < prefix.size(); ++j) piece.locs.push_back(st.locs[b]);
       }
     }
     piece.text.append(st.text, b, e - b);
