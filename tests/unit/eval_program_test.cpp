@@ -7,65 +7,12 @@
 #include <limits>
 
 #include "eval/program.hpp"
+#include "eval_test_support.hpp"
 
 namespace csmp::eval {
 namespace {
 
-using sema::Builtin;
-using sema::Expr;
-using sema::ExprKind;
-using sema::Op;
-
-Expr Num(double v, bool integer = false) {
-  Expr e;
-  e.kind = ExprKind::kNumber;
-  e.number = v;
-  e.integer = integer;
-  return e;
-}
-Expr Sym(sema::SymbolId id, bool integer = false) {
-  Expr e;
-  e.kind = ExprKind::kSymbol;
-  e.symbol = id;
-  e.integer = integer;
-  return e;
-}
-Expr Bin(Op op, Expr a, Expr b) {
-  Expr e;
-  e.kind = ExprKind::kBinary;
-  e.op = op;
-  e.integer = a.integer && b.integer;
-  e.args = {std::move(a), std::move(b)};
-  return e;
-}
-Expr Neg(Expr a) {
-  Expr e;
-  e.kind = ExprKind::kUnary;
-  e.op = Op::kNeg;
-  e.args = {std::move(a)};
-  return e;
-}
-Expr Call(Builtin b, std::vector<Expr> args) {
-  Expr e;
-  e.kind = ExprKind::kCall;
-  e.builtin = b;
-  e.args = std::move(args);
-  return e;
-}
-
-// A model with named symbols; equations are added by the tests.
-struct ModelBuilder {
-  sema::Model m;
-  sema::SymbolId Add(const std::string& name, sema::SymbolKind kind, bool fixed = false) {
-    sema::Symbol s;
-    s.name = name;
-    s.kind = kind;
-    s.fixed = fixed;
-    m.symbols.push_back(s);
-    return static_cast<sema::SymbolId>(m.symbols.size() - 1);
-  }
-  void Dynamic(sema::SymbolId target, Expr value) { m.dynamic.push_back({target, value, {}}); }
-};
+using namespace csmp::testing;
 
 // Compiles, sets data slots, runs DYNAMIC, returns the slots.
 std::vector<double> RunDynamic(const sema::Model& m, const Program& p,

@@ -15,59 +15,14 @@
 #include <vector>
 
 #include "eval/program.hpp"
+#include "eval_test_support.hpp"
 #include "native/native.hpp"
 
 namespace csmp::native {
 namespace {
 
 namespace fs = std::filesystem;
-using sema::Builtin;
-using sema::Expr;
-using sema::ExprKind;
-using sema::Op;
-
-Expr Num(double v) {
-  Expr e;
-  e.kind = ExprKind::kNumber;
-  e.number = v;
-  return e;
-}
-Expr Sym(sema::SymbolId id) {
-  Expr e;
-  e.kind = ExprKind::kSymbol;
-  e.symbol = id;
-  return e;
-}
-Expr Bin(Op op, Expr a, Expr b) {
-  Expr e;
-  e.kind = ExprKind::kBinary;
-  e.op = op;
-  e.args = {std::move(a), std::move(b)};
-  return e;
-}
-Expr Call(Builtin b, std::vector<Expr> args) {
-  Expr e;
-  e.kind = ExprKind::kCall;
-  e.builtin = b;
-  e.args = std::move(args);
-  return e;
-}
-
-struct ModelBuilder {
-  sema::Model m;
-  sema::SymbolId Add(const std::string& name, sema::SymbolKind kind) {
-    sema::Symbol s;
-    s.name = name;
-    s.kind = kind;
-    m.symbols.push_back(s);
-    return static_cast<sema::SymbolId>(m.symbols.size() - 1);
-  }
-  void Dynamic(sema::SymbolId target, Expr value) {
-    sema::Equation eq{target, value, {}};
-    eq.loc.line = static_cast<int>(m.dynamic.size()) + 1;
-    m.dynamic.push_back(eq);
-  }
-};
+using namespace csmp::testing;
 
 /// A fresh, empty cache directory for one test.
 std::string TempCache(const std::string& name) {
