@@ -1110,9 +1110,7 @@ const StatementMark* FindBadWith(const Block& block, double* slots, Runtime* rt)
     const StatementMark* bad = nullptr;
     const StatementMark* runaway = nullptr;
     RunJumps<A>(block, slots, rt, [&](size_t pc) {
-      auto it = std::lower_bound(block.marks.begin(), block.marks.end(), pc,
-                                 [](const StatementMark& m, size_t v) { return m.end < v; });
-      for (; it != block.marks.end() && it->end == pc; ++it) {
+      for (auto it = MarksEndingFrom(block, pc); it != block.marks.end() && it->end == pc; ++it) {
         bool fault = rt != nullptr && rt->fault.kind != RuntimeFault::Kind::kNone;
         if (!fault && std::isfinite(slots[it->slot])) continue;
         // A fault (a subscript out of bounds) is named by the statement that met it.

@@ -6,6 +6,7 @@
 // instructions with a switch: no name look-ups, no allocation, no virtual calls.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -103,6 +104,13 @@ struct Block {
   /// The AFGEN/NLFGEN calls: the pc of each and where the deck calls it (a clamp's warning).
   std::vector<std::pair<int32_t, SourceLoc>> table_calls;
 };
+
+/// The statements of `block` whose code ends at instruction offset `end` or later, in order:
+/// the first holds instruction end - 1 (marks are sorted by their end).
+inline std::vector<StatementMark>::const_iterator MarksEndingFrom(const Block& block, size_t end) {
+  return std::lower_bound(block.marks.begin(), block.marks.end(), end,
+                          [](const StatementMark& m, size_t v) { return m.end < v; });
+}
 
 /// A switch of DYNAMIC whose mode the adaptive methods lock between switching events:
 /// INSW, FCNSW, LIMIT, COMPAR, DEADSP, QNTZR, the logic blocks, ABS, SIGN, the relational

@@ -221,9 +221,7 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
   for (size_t pc = 0; pc < block.code.size(); ++pc) {
     const Instr& in = block.code[pc];
     if (in.op == Opcode::kImplStart || in.op == Opcode::kImplTest) {
-      auto mark =
-          std::lower_bound(block.marks.begin(), block.marks.end(), pc + 1,
-                           [](const eval::StatementMark& m, size_t v) { return m.end < v; });
+      auto mark = eval::MarksEndingFrom(block, pc + 1);  // the statement that holds pc
       why = "it uses " + Describe(in);
       if (mark != block.marks.end())
         why += fmt::format(" (in {}, line {})", mark->what, mark->loc.line);
