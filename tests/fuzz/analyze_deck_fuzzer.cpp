@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "base/diagnostics.hpp"
@@ -35,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.subprograms = std::vector<csmp::sema::UserSubprogram>{};
     options.subprograms_failed = true;
   }
-  std::optional<csmp::sema::Model> model = csmp::sema::Analyze(deck, diag, options);
+  // Given up, as the CLI gives it (run_setup.cpp): sema frees the trees as it goes.
+  std::optional<csmp::sema::Model> model = csmp::sema::Analyze(std::move(deck), diag, options);
   if (model && !diag.has_errors()) (void)csmp::eval::Compile(*model);
   for (const csmp::Diagnostic& d : diag.diagnostics()) (void)csmp::Render(d, sources);
   return 0;
