@@ -10,6 +10,10 @@
 # shared machine), the peak resident set, and, over the 13-card deck's figures, the
 # marginal rate (cards per CPU second) and the marginal memory per card. Run by
 # scripts/bench.sh; never part of the pass/fail tests.
+#
+# CSMP_BENCH_CALLGRIND=1 adds, per deck, the machine instructions of one `check` per card
+# (valgrind's callgrind; about a minute for the largest deck): the same from run to run
+# whatever else the machine does, where CPU seconds on a shared machine are not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 csmp=${1:-$(pwd)/build/csmp}
@@ -49,7 +53,13 @@ for n in 2 250 2500 25000; do
     -v c0="${base[0]}" -v u0="${base[1]}" -v k0="${base[2]}" 'BEGIN {
       rate = 0; if (u > 0) rate = c / u
       marginal = "-"; if (u > u0) marginal = sprintf("%.0f", (c - c0) / (u - u0))
-      printf "%-8s %8d %8.3f %8.3f %9.1f %12.0f %12s %14.0f\n", n, c, w, u, k / 1024, rate,
+      printf "%-8s %8d %8.3f %8.3f %9.1f %12.0f %12s %14.0f", n, c, w, u, k / 1024, rate,
         marginal, (k - k0) * 1024 / (c - c0)
     }'
+  if [[ "${CSMP_BENCH_CALLGRIND:-0}" == 1 ]] && command -v valgrind >/dev/null; then
+    refs=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$csmp" check "$tmp/chain.csm" \
+      2>&1 >/dev/null | awk '/refs:/ { gsub(",", "", $NF); print $NF }')
+    awk -v r="$refs" -v c="$cards" 'BEGIN { printf "   %.0f instructions/card", r / c }'
+  fi
+  echo
 done
