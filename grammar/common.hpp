@@ -46,11 +46,14 @@ struct ScannedNumber {
   bool underflow = false;  ///< a nonzero literal too small for a double: value is 0
 };
 
+/// A character a FORTRAN constant can start with (a digit, or the '.' of .5).
+constexpr bool CanStartNumber(char c) { return IsDigit(c) || c == '.'; }
+
 /// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
 /// 2.5D0. A '.' that opens a dotted operator is left alone, so '1.EQ.2' scans '1'.
 inline ScannedNumber ScanNumber(std::string_view s) {
   // Most calls are at a name, a blank or an operator: answered before any scanning.
-  if (s.empty() || !(IsDigit(s[0]) || s[0] == '.')) return {};
+  if (s.empty() || !CanStartNumber(s[0])) return {};
   size_t i = 0, digits = 0;
   while (i < s.size() && IsDigit(s[i])) ++i, ++digits;
   bool dot = false;
@@ -70,19 +73,15 @@ inline ScannedNumber ScanNumber(std::string_view s) {
       i = j;
     }
   }
-  // The text with FORTRAN's double-precision exponent letter D read as E, on the stack.
+  // A nonzero digit before the exponent: a literal that reads as 0 underflowed.
+  bool nonzero = false;
+  for (size_t k = 0; k < i && s[k] != 'E' && s[k] != 'D'; ++k)
+    nonzero = nonzero || (s[k] >= '1' && s[k] <= '9');
+  // The text with FORTRAN's double-precision exponent letter D read as E (a scanned
+  // constant has at most one letter), on the stack.
   char text[64];
   const bool small = i < sizeof text;
-  bool nonzero = false, mantissa = true;
-  for (size_t k = 0; k < i && small; ++k) {
-    char c = s[k];
-    if (c == 'D' || c == 'E') {
-      c = 'E';
-      mantissa = false;
-    }
-    if (mantissa) nonzero = nonzero || (c >= '1' && c <= '9');
-    text[k] = c;
-  }
+  for (size_t k = 0; k < i && small; ++k) text[k] = s[k] == 'D' ? 'E' : s[k];
   // std::from_chars reads the same correctly rounded double as strtod without the locale and
   // the string; a number out of range (or too long for the buffer) takes strtod's path, which
   // gives HUGE_VAL or 0 for the checks below.
@@ -90,14 +89,7 @@ inline ScannedNumber ScanNumber(std::string_view s) {
   auto [end, ec] = small ? std::from_chars(text, text + i, value) : std::from_chars_result{};
   if (!small || ec != std::errc() || end != text + i) {
     std::string copy(s.substr(0, i));
-    nonzero = false;
-    for (char& c : copy) {
-      if (c == 'D' || c == 'E') {
-        c = 'E';
-        break;
-      }
-      nonzero = nonzero || (c >= '1' && c <= '9');
-    }
+    for (char& c : copy) c = c == 'D' ? 'E' : c;
     value = std::strtod(copy.c_str(), nullptr);
   }
   ScannedNumber n{i, value, !dot && !exponent};

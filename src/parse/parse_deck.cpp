@@ -405,9 +405,9 @@ void CheckNumberRanges(const deck::LogicalStatement& st, DiagnosticSink& diag) {
       i = close == std::string::npos ? s.size() : close + 1;
     } else if (IsAlpha(s[i])) {
       while (i < s.size() && IsAlnum(s[i])) ++i;
-    } else if (grammar::ScannedNumber n = IsDigit(s[i]) || s[i] == '.'
-                                              ? grammar::ScanNumber(std::string_view(s).substr(i))
-                                              : grammar::ScannedNumber{};
+    } else if (!grammar::CanStartNumber(s[i])) {
+      ++i;  // a blank or an operator: no call for each
+    } else if (grammar::ScannedNumber n = grammar::ScanNumber(std::string_view(s).substr(i));
                n.length > 0) {
       std::string text =
           st.raw.size() == s.size() ? st.raw.substr(i, n.length) : s.substr(i, n.length);
