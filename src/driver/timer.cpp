@@ -131,19 +131,17 @@ std::string StepLimitConflict(const sema::Timer& given, const ResolvedTimer& r) 
 // is given.
 SourceLoc WhereGiven(const sema::Timer& t, const sema::RunSpec& run,
                      std::initializer_list<const char*> names, std::string& why) {
-  for (const char* name : names) {
-    auto it = t.locs.find(name);
-    if (it == t.locs.end() || it->second.valid()) continue;
-    why = fmt::format("--set {}: {}", name, why);
-    return it->second;
-  }
+  const SourceLoc* first = nullptr;
   for (const char* name : names) {
     auto it = t.locs.find(name);
     if (it == t.locs.end()) continue;
-    if (!it->second.valid()) why = fmt::format("--set {}: {}", name, why);
-    return it->second;
+    if (!it->second.valid()) {
+      why = fmt::format("--set {}: {}", name, why);
+      return it->second;
+    }
+    if (first == nullptr) first = &it->second;
   }
-  return run.end_loc;
+  return first != nullptr ? *first : run.end_loc;
 }
 
 bool IsFixedStep(sema::Method m) {
