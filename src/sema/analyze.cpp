@@ -24,22 +24,7 @@ void CheckSubprogramNames(const Options& options, DiagnosticSink& diag) {
   }
 }
 
-std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, DiagnosticSink& diag,
-                                 const Options& options);
-
-}  // namespace
-
-std::optional<Model> Analyze(const ast::Deck& parsed, DiagnosticSink& diag,
-                             const Options& options) {
-  return AnalyzeDeck(parsed, nullptr, diag, options);
-}
-
-std::optional<Model> Analyze(ast::Deck&& parsed, DiagnosticSink& diag, const Options& options) {
-  return AnalyzeDeck(parsed, &parsed, diag, options);
-}
-
-namespace {
-
+/// Analyze's work; `owned` is `parsed` itself when the caller gave it up.
 std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, DiagnosticSink& diag,
                                  const Options& options) {
   const int errors_before = diag.error_count();
@@ -64,5 +49,14 @@ std::optional<Model> AnalyzeDeck(const ast::Deck& parsed, ast::Deck* owned, Diag
 }
 
 }  // namespace
+
+std::optional<Model> Analyze(const ast::Deck& parsed, DiagnosticSink& diag,
+                             const Options& options) {
+  return AnalyzeDeck(parsed, nullptr, diag, options);
+}
+
+std::optional<Model> Analyze(ast::Deck&& parsed, DiagnosticSink& diag, const Options& options) {
+  return AnalyzeDeck(parsed, &parsed, diag, options);
+}
 
 }  // namespace csmp::sema
