@@ -64,20 +64,20 @@ class ExpressionReader {
   /// PRTPLT Z(,4.0) or F(A,)) is an Expression whose first is Nil.
   bool CallArgs(It& p, std::vector<ast::Expression>& out) const {
     const It open = Skip(p);
-    if (open == last_ || *open != '(') return false;
+    if (!At(open, '(')) return false;
     It q = open + 1;
     std::vector<ast::Expression> args;
     ast::Expression first;
     if (Expression(q, first)) {
       args.push_back(std::move(first));
       ArgumentTail(q, args);
-    } else if (It at = Skip(q); at != last_ && *at == ',') {
+    } else if (It at = Skip(q); At(at, ',')) {
       // An omitted first argument counts only before a ',': `()` is no argument at all.
       args.push_back(Omitted(at));
       ArgumentTail(q, args);
     }
     const It close = Skip(q);
-    if (close == last_ || *close != ')') Fail(close, "')'");
+    if (!At(close, ')')) Fail(close, "')'");
     p = close + 1;
     out = std::move(args);
     return true;
@@ -110,15 +110,14 @@ class ExpressionReader {
   /// data statement). The parentheses need only balance here.
   bool AssignmentShape(It p) const {
     for (;;) {
-      It n = Skip(p);
-      if (n == last_ || !IsAlpha(*n)) return false;
-      while (n != last_ && IsAlnum(*n)) ++n;
-      p = n;
+      const It n = Skip(p);
+      if (!NameAt(n)) return false;
+      p = NameEnd(n);
       if (It open = Skip(p), close; At(open, '(') && Balanced(open, close)) p = close;
       const It comma = Skip(p);
       if (!At(comma, ',')) break;
       const It next = Skip(comma + 1);
-      if (next == last_ || !IsAlpha(*next)) break;
+      if (!NameAt(next)) break;
       p = comma + 1;
     }
     const It eq = Skip(p);
@@ -131,9 +130,8 @@ class ExpressionReader {
     It q = p;
     for (;;) {
       const It t = Skip(q);
-      if (t == last_ || !IsAlpha(*t)) break;
-      It e = t;
-      while (e != last_ && IsAlnum(*e)) ++e;
+      if (!NameAt(t)) break;
+      It e = NameEnd(t);
       ast::Target target;
       target.loc = target.name.loc = At(t);
       target.name.name.assign(t, e);
@@ -144,7 +142,7 @@ class ExpressionReader {
       const It comma = Skip(q);
       if (!At(comma, ',')) break;
       const It next = Skip(comma + 1);
-      if (next == last_ || !IsAlpha(*next)) break;
+      if (!NameAt(next)) break;
       q = comma + 1;
     }
     if (a.targets.empty()) return false;
@@ -183,6 +181,12 @@ class ExpressionReader {
   }
   SourceLoc At(It p) const { return state_.At(p); }
   bool At(It p, char c) const { return p != last_ && *p == c; }
+  /// A name starts at p (a letter), and where it ends (letters and digits).
+  bool NameAt(It p) const { return p != last_ && IsAlpha(*p); }
+  It NameEnd(It p) const {
+    while (p != last_ && IsAlnum(*p)) ++p;
+    return p;
+  }
   bool At(It p, std::string_view word) const {
     return static_cast<size_t>(last_ - p) >= word.size() &&
            std::string_view(&*p, word.size()) == word;
@@ -306,9 +310,8 @@ class ExpressionReader {
       p = t + static_cast<std::ptrdiff_t>(n.length);
       return true;
     }
-    if (IsAlpha(*t)) {
-      It e = t;
-      while (e != last_ && IsAlnum(*e)) ++e;
+    if (NameAt(t)) {
+      It e = NameEnd(t);
       ast::Identifier name;
       name.loc = At(t);
       name.name.assign(t, e);
