@@ -1305,6 +1305,9 @@ E.update({
                         (4, 9, 'error', 'expected subscript', [])],
   'expr_known_operator_first': [(2, 8, 'error', 'expected expression', []),
                                 (3, 14, 'error', 'expected expression', [])],
+  'several_targets_one_value': [(2, 4, 'error', 'several targets need a block with several outputs, '
+                                'as in Y1, Y2 = OUTSW(X1, X2) or a MACRO with several outputs: '
+                                'this right-hand side has one value', [])],
   'expr_bad_dot_operator': [
     (3, 10, 'error', "unknown operator '.GRT.'", [(3, 10, "did you mean '.GT.'?")]),
   ],
