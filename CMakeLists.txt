@@ -67,6 +67,25 @@ else()
   set(CSMP_SUNDIALS_BUILD "Debian libsundials-dev (unoptimised; scripts/build-sundials.sh)")
 endif()
 message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ${CSMP_SUNDIALS_BUILD}")
+# The csmp program links SuiteSparse's static archives (Debian's libsuitesparse-dev has
+# them) where they exist: every shared library costs the dynamic loader time at each
+# start, and a small deck's whole run is a few milliseconds (docs/performance.md). A
+# target that sets CSMP_STATIC_DEPS gets the archives; the Python module, a shared
+# object, keeps the shared libraries.
+if(TARGET SUNDIALS::KLU)
+  get_target_property(_csmp_klu_libs SUNDIALS::KLU INTERFACE_LINK_LIBRARIES)
+  set(_csmp_klu_chosen)
+  foreach(_lib IN LISTS _csmp_klu_libs)
+    string(REGEX REPLACE "\\.so$" ".a" _archive "${_lib}")
+    if(NOT _archive STREQUAL _lib AND EXISTS "${_archive}")
+      list(APPEND _csmp_klu_chosen
+           "$<IF:$<BOOL:$<TARGET_PROPERTY:CSMP_STATIC_DEPS>>,${_archive},${_lib}>")
+    else()
+      list(APPEND _csmp_klu_chosen "${_lib}")
+    endif()
+  endforeach()
+  set_property(TARGET SUNDIALS::KLU PROPERTY INTERFACE_LINK_LIBRARIES "${_csmp_klu_chosen}")
+endif()
 find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 # Python module (docs/python.md): Debian's interpreter, pybind11 and NumPy. Not in a
@@ -111,7 +130,7 @@ function(csmp_stage name dir)
   csmp_warnings(${name})
 endfunction()
 
-csmp_stage(csmp_base src/base fmt::fmt)
+csmp_stage(csmp_base src/base fmt::fmt-header-only)
 csmp_stage(csmp_deck src/deck csmp_base)
 csmp_stage(csmp_parse src/parse csmp_deck Boost::headers)
 csmp_stage(csmp_sema src/sema csmp_parse csmp_fortran)
@@ -139,6 +158,13 @@ csmp_warnings(csmp_cli)
 add_executable(csmp src/cli/main.cpp)
 target_link_libraries(csmp PRIVATE csmp_cli)
 csmp_warnings(csmp)
+# Few shared libraries for a quick start: libstdc++, libgcc and SuiteSparse linked in (fmt
+# is header-only), so the loader maps only libc and libm. Not under the sanitizers, whose
+# runtimes expect the shared C++ library.
+if(NOT CSMP_SANITIZE AND NOT CSMP_FUZZ)
+  set_target_properties(csmp PROPERTIES CSMP_STATIC_DEPS ON)
+  target_link_options(csmp PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 # --- the Python module `csmp` in build/python (import with PYTHONPATH=build/python)
 if(CSMP_PYTHON_BUILD)
