@@ -457,6 +457,94 @@ constexpr const char* kExitCodes =
 
 constexpr const char* kVersion = "csmp 0.1.0";
 
+// The subcommands' option tables. Only the table of the subcommand named on the command
+// line is built (the others are listed by name for --help): CLI11's options cost about
+// 10 000 machine instructions each to make, and a small deck's whole run is a few
+// milliseconds (docs/performance.md).
+void AddCommonOptions(CLI::App* cmd, CommonArgs& common) {
+  cmd->add_option("deck", common.deck, "the CSMP deck")->required();
+  cmd->add_flag("--allow-unset", common.allow_unset,
+                "CSMP's rule: a name never given a value is zero (warning, not error)");
+  cmd->add_flag("--free-form", common.free_form, "read whole cards, not only columns 1-72");
+}
+
+void AddRunOptions(CLI::App* cmd, RunArgs& args) {
+  cmd->add_option("--format", args.format, "table (CSMP's PRINT layout), csv or json")
+      ->check(OneOf({"table", "csv", "json"}));
+  cmd->add_option("-o,--output", args.output, "write the output to FILE instead of stdout");
+  cmd->add_option("--set", args.sets, "NAME=VALUE: override a data or TIMER value in every run");
+  cmd->add_option("--method", args.method, "integration method for every run (overrides METHOD)")
+      ->check(NotEmpty());
+  cmd->add_option("--relerr", args.relerr, "relative error bound for every state")
+      ->check(NotEmpty());
+  cmd->add_option("--abserr", args.abserr, "absolute error bound for every state")
+      ->check(NotEmpty());
+  cmd->add_option("--compat", args.compat,
+                  "360: reproduce an old listing digit for digit (IBM System/360 short "
+                  "hexadecimal arithmetic, CSMP's own RKS; docs/compat.md)");
+  cmd->add_option("--jacobian", args.jacobian,
+                  "METHOD STIFF's Jacobian: auto (default: exact, dense or sparse by size), "
+                  "dense, sparse (KLU) or dq (CVODE's difference quotients)");
+  cmd->add_flag("--jacobian-check", args.jacobian_check,
+                "compare every exact Jacobian with central differences (--stats shows "
+                "the largest disagreement)");
+  cmd->add_flag("--stats", args.stats, "print solver statistics per run on stderr");
+  cmd->add_flag("--dump-program", args.dump_program, "print the compiled program on stderr");
+  cmd->add_flag("--native", args.native,
+                "run DYNAMIC as machine code made by the system's C compiler (CSMP_CC, else "
+                "cc), cached in CSMP_CACHE_DIR, else ~/.cache/csmp; same results");
+  cmd->add_flag("--listing", args.listing,
+                "print the translator listing (deck echo, output variable sequence) first");
+  cmd->add_option("--prepare", args.prepare,
+                  "write the PREPARE file to FILE (default: OUTPUT.prep, else DECK.prep "
+                  "in the current folder)");
+  cmd->add_option("--plot", args.plot.dir,
+                  "draw the PREPARE'd (else PRINTed) variables as SVG and PNG into DIR "
+                  "(gnuplot)");
+  cmd->add_option("--xy", args.plot.xy,
+                  "X,Y: also plot Y against X (with --plot); X,Y,EQUAL: same scale on both");
+  cmd->add_option("--gnuplot", args.plot.gnuplot, "the gnuplot program (default: on PATH)");
+  SweepArgs& sw = args.sweep;
+  cmd->add_option("--sweep", sw.sweeps,
+                  "NAME=v1,v2,... or NAME=LO:HI:N[:log]: run the deck for every value (several "
+                  "--sweep: every combination)");
+  cmd->add_option("--zip", sw.zips,
+                  "NAME=LIST as for --sweep; all --zip lists are paired value by value");
+  cmd->add_option("--samples", sw.samples, "N: run the deck at N points drawn from the --dist");
+  cmd->add_option("--seed", sw.seed, "S: the seed of the --samples (default 0)");
+  cmd->add_option("--dist", sw.dists,
+                  "NAME=uniform(A,B), normal(MU,SD), lognormal(MU,SD) or triangular(A,M,B)");
+  cmd->add_option("--design", sw.design, "random (default) or lhs (Latin hypercube)");
+  cmd->add_option("--runs", sw.runs, "LIST: execute only these runs of the sweep (5,7-9)");
+  cmd->add_option("--shard", sw.shard,
+                  "I/N: execute the runs with (run - 1) mod N = I - 1; 'slurm': I and N of "
+                  "the Slurm array task");
+  cmd->add_option("--summary", sw.summary,
+                  "FILE: one row per run (end, min, max of every PRINT variable); JSON if "
+                  "FILE ends in .json, else CSV");
+  cmd->add_flag("--summary-only", sw.summary_only, "write the --summary only, no tables");
+  cmd->add_option("--jobs", sw.jobs, "N: runs executed at once (default: every core)");
+}
+
+void AddCompareOptions(CLI::App* cmd, CompareArgs& args) {
+  cmd->add_option("expected", args.expected, "the expected table")->required();
+  cmd->add_option("actual", args.actual, "the table to check")->required();
+  CLI::Option* digits =
+      cmd->add_option("--digits", args.options.digits,
+                      "significant digits to compare (default: those printed in EXPECTED)")
+          ->check(WholeNumber(1, 17));
+  cmd->add_option("--rtol", args.options.rtol, "relative tolerance instead of digits")
+      ->check(PositiveValue())
+      ->excludes(digits);
+  cmd->add_option("--atol", args.options.atol, "absolute tolerance (also for zeros)")
+      ->check(PositiveValue());
+  cmd->add_flag("--exact", args.options.exact,
+                "the printed digits must agree exactly: ACTUAL rounded to the digits compared "
+                "is EXPECTED's number (no half-unit slack)")
+      ->excludes("--rtol")
+      ->excludes("--atol");
+}
+
 int Main(int argc, char** argv) {
   // `csmp --version` alone needs none of the command line's tables: building them costs
   // as much as the rest of the start-up (docs/performance.md).
@@ -465,119 +553,50 @@ int Main(int argc, char** argv) {
     return kExitOk;
   }
   if (UnknownSubcommand(argc, argv)) return kExitUsage;
+  // UnknownSubcommand has made sure that argv[1], if anything, is a subcommand or --help.
+  const std::string_view chosen = argc > 1 ? argv[1] : "";
   CLI::App app{"csmp: runs IBM CSMP (S/360 CSMP, CSMP III) simulation decks"};
   app.footer(kExitCodes);
   app.require_subcommand(1);
   app.set_version_flag("--version", kVersion);
   CommonArgs common;
   RunArgs run;
-  auto add_common = [&](CLI::App* sub) {
-    sub->add_option("deck", common.deck, "the CSMP deck")->required();
-    sub->add_flag("--allow-unset", common.allow_unset,
-                  "CSMP's rule: a name never given a value is zero (warning, not error)");
-    sub->add_flag("--free-form", common.free_form, "read whole cards, not only columns 1-72");
-  };
   CLI::App* run_cmd = app.add_subcommand("run", "translate and run a deck, print its output");
-  add_common(run_cmd);
-  run_cmd->add_option("--format", run.format, "table (CSMP's PRINT layout), csv or json")
-      ->check(OneOf({"table", "csv", "json"}));
-  run_cmd->add_option("-o,--output", run.output, "write the output to FILE instead of stdout");
-  run_cmd->add_option("--set", run.sets, "NAME=VALUE: override a data or TIMER value in every run");
-  run_cmd->add_option("--method", run.method, "integration method for every run (overrides METHOD)")
-      ->check(NotEmpty());
-  run_cmd->add_option("--relerr", run.relerr, "relative error bound for every state")
-      ->check(NotEmpty());
-  run_cmd->add_option("--abserr", run.abserr, "absolute error bound for every state")
-      ->check(NotEmpty());
-  run_cmd->add_option("--compat", run.compat,
-                      "360: reproduce an old listing digit for digit (IBM System/360 short "
-                      "hexadecimal arithmetic, CSMP's own RKS; docs/compat.md)");
-  run_cmd->add_option("--jacobian", run.jacobian,
-                      "METHOD STIFF's Jacobian: auto (default: exact, dense or sparse by size), "
-                      "dense, sparse (KLU) or dq (CVODE's difference quotients)");
-  run_cmd->add_flag("--jacobian-check", run.jacobian_check,
-                    "compare every exact Jacobian with central differences (--stats shows "
-                    "the largest disagreement)");
-  run_cmd->add_flag("--stats", run.stats, "print solver statistics per run on stderr");
-  run_cmd->add_flag("--dump-program", run.dump_program, "print the compiled program on stderr");
-  run_cmd->add_flag("--native", run.native,
-                    "run DYNAMIC as machine code made by the system's C compiler (CSMP_CC, else "
-                    "cc), cached in CSMP_CACHE_DIR, else ~/.cache/csmp; same results");
-  run_cmd->add_flag("--listing", run.listing,
-                    "print the translator listing (deck echo, output variable sequence) first");
-  run_cmd->add_option("--prepare", run.prepare,
-                      "write the PREPARE file to FILE (default: OUTPUT.prep, else DECK.prep "
-                      "in the current folder)");
-  run_cmd->add_option("--plot", run.plot.dir,
-                      "draw the PREPARE'd (else PRINTed) variables as SVG and PNG into DIR "
-                      "(gnuplot)");
-  run_cmd->add_option("--xy", run.plot.xy,
-                      "X,Y: also plot Y against X (with --plot); X,Y,EQUAL: same scale on both");
-  run_cmd->add_option("--gnuplot", run.plot.gnuplot, "the gnuplot program (default: on PATH)");
-  SweepArgs& sw = run.sweep;
-  run_cmd->add_option("--sweep", sw.sweeps,
-                      "NAME=v1,v2,... or NAME=LO:HI:N[:log]: run the deck for every value (several "
-                      "--sweep: every combination)");
-  run_cmd->add_option("--zip", sw.zips,
-                      "NAME=LIST as for --sweep; all --zip lists are paired value by value");
-  run_cmd->add_option("--samples", sw.samples, "N: run the deck at N points drawn from the --dist");
-  run_cmd->add_option("--seed", sw.seed, "S: the seed of the --samples (default 0)");
-  run_cmd->add_option("--dist", sw.dists,
-                      "NAME=uniform(A,B), normal(MU,SD), lognormal(MU,SD) or triangular(A,M,B)");
-  run_cmd->add_option("--design", sw.design, "random (default) or lhs (Latin hypercube)");
-  run_cmd->add_option("--runs", sw.runs, "LIST: execute only these runs of the sweep (5,7-9)");
-  run_cmd->add_option("--shard", sw.shard,
-                      "I/N: execute the runs with (run - 1) mod N = I - 1; 'slurm': I and N of "
-                      "the Slurm array task");
-  run_cmd->add_option("--summary", sw.summary,
-                      "FILE: one row per run (end, min, max of every PRINT variable); JSON if "
-                      "FILE ends in .json, else CSV");
-  run_cmd->add_flag("--summary-only", sw.summary_only, "write the --summary only, no tables");
-  run_cmd->add_option("--jobs", sw.jobs, "N: runs executed at once (default: every core)");
+  if (chosen == "run") {
+    AddCommonOptions(run_cmd, common);
+    AddRunOptions(run_cmd, run);
+  }
   PlotArgs plot_args;
   std::string plot_file;
   CLI::App* plot_cmd = app.add_subcommand("plot", "draw the runs of a PREPARE file as SVG and PNG");
-  plot_cmd->add_option("file", plot_file, "the PREPARE file (csmp run writes DECK.prep)")
-      ->required();
-  plot_cmd->add_option("dir", plot_args.dir, "the folder for the images")->required();
-  plot_cmd->add_option("--xy", plot_args.xy,
-                       "X,Y: also plot Y against X; X,Y,EQUAL: same scale on both axes");
-  plot_cmd->add_option("--gnuplot", plot_args.gnuplot, "the gnuplot program (default: on PATH)");
+  if (chosen == "plot") {
+    plot_cmd->add_option("file", plot_file, "the PREPARE file (csmp run writes DECK.prep)")
+        ->required();
+    plot_cmd->add_option("dir", plot_args.dir, "the folder for the images")->required();
+    plot_cmd->add_option("--xy", plot_args.xy,
+                         "X,Y: also plot Y against X; X,Y,EQUAL: same scale on both axes");
+    plot_cmd->add_option("--gnuplot", plot_args.gnuplot, "the gnuplot program (default: on PATH)");
+  }
   CLI::App* check_cmd = app.add_subcommand("check", "parse, check and sort a deck; run nothing");
-  add_common(check_cmd);
+  if (chosen == "check") AddCommonOptions(check_cmd, common);
   CompareArgs cmp;
   CLI::App* compare_cmd =
       app.add_subcommand("compare",
                          "compare two printed tables (listing or CSV); exit 0 equal, "
                          "1 different, 65 not a table, 74 unreadable");
-  compare_cmd->add_option("expected", cmp.expected, "the expected table")->required();
-  compare_cmd->add_option("actual", cmp.actual, "the table to check")->required();
-  CLI::Option* digits =
-      compare_cmd
-          ->add_option("--digits", cmp.options.digits,
-                       "significant digits to compare (default: those printed in EXPECTED)")
-          ->check(WholeNumber(1, 17));
-  compare_cmd->add_option("--rtol", cmp.options.rtol, "relative tolerance instead of digits")
-      ->check(PositiveValue())
-      ->excludes(digits);
-  compare_cmd->add_option("--atol", cmp.options.atol, "absolute tolerance (also for zeros)")
-      ->check(PositiveValue());
+  if (chosen == "compare") AddCompareOptions(compare_cmd, cmp);
   std::string merge_output;
   std::vector<std::string> merge_shards;
   CLI::App* merge_cmd = app.add_subcommand(
       "merge", "join the outputs of csmp run --shard into what one unsharded run writes");
-  merge_cmd->add_option("output", merge_output, "the merged file")->required();
-  merge_cmd
-      ->add_option("shards", merge_shards, "the shards' files (each with FILE.shard beside it)")
-      ->required();
-  compare_cmd
-      ->add_flag("--exact", cmp.options.exact,
-                 "the printed digits must agree exactly: ACTUAL rounded to the digits compared "
-                 "is EXPECTED's number (no half-unit slack)")
-      ->excludes("--rtol")
-      ->excludes("--atol");
+  if (chosen == "merge") {
+    merge_cmd->add_option("output", merge_output, "the merged file")->required();
+    merge_cmd
+        ->add_option("shards", merge_shards, "the shards' files (each with FILE.shard beside it)")
+        ->required();
+  }
   TestArgs test_args;
-  CLI::App* test_cmd = AddTestCommand(app, test_args);
+  CLI::App* test_cmd = AddTestCommand(app, test_args, chosen == "test");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

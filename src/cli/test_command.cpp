@@ -196,11 +196,12 @@ std::string MakeRoot() {
 
 }  // namespace
 
-CLI::App* AddTestCommand(CLI::App& app, TestArgs& args) {
+CLI::App* AddTestCommand(CLI::App& app, TestArgs& args, bool with_options) {
   CLI::App* cmd = app.add_subcommand(
       "test",
       "run every deck that has an expected output beside it and compare; exit 0 all "
       "passed, 1 any failed, 74 unreadable input");
+  if (!with_options) return cmd;
   cmd->add_option("paths", args.paths, "decks or folders (default: the current folder)");
   cmd->add_option("-j,--jobs", args.jobs, "decks run at once (default: one per processor)")
       ->check(WholeNumber(1, 256));

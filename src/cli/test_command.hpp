@@ -21,8 +21,9 @@ struct TestArgs {
   bool bless = false, list = false, strict = false;
 };
 
-/// Adds the `test` subcommand to `app`; returns it.
-CLI::App* AddTestCommand(CLI::App& app, TestArgs& args);
+/// Adds the `test` subcommand to `app`, with its options when `with_options` (the command
+/// line names it); returns it.
+CLI::App* AddTestCommand(CLI::App& app, TestArgs& args, bool with_options);
 
 /// Exit 0 all passed, 1 any failed, 2 an input file could not be read or parsed.
 int RunTests(const TestArgs& args, const char* argv0);
