@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -1062,6 +1063,93 @@ void RunJumps(const Block& block, double* s, Runtime* rt, Arrive arrive, Before 
 // The arithmetic that makes up most of a model runs in the loop itself; everything else
 // goes through Run and the out-of-line Step. This halves the machine instructions per
 // opcode on arithmetic-heavy models (docs/performance.md).
+//
+// With GCC and Clang the loop is threaded: each handler ends in a jump through a table
+// of labels (labels as values, a GNU extension), which saves the switch's range test,
+// the jump back to the loop's head and the recomputation of the instruction's address:
+// 14 machine instructions an arithmetic opcode instead of 19 (GCC 12 -O2; it merges the
+// handlers' dispatch into one block). Elsewhere it is the same loop as a switch.
+#if defined(__GNUC__)
+
+// The handler of each opcode in ExecuteWith's table: 0 is Run, the rest the arithmetic.
+constexpr uint8_t ThreadedHandler(Opcode op) {
+  switch (op) {
+    case Opcode::kMov:
+      return 1;
+    case Opcode::kAdd:
+      return 2;
+    case Opcode::kSub:
+      return 3;
+    case Opcode::kMul:
+      return 4;
+    case Opcode::kDiv:
+      return 5;
+    case Opcode::kNeg:
+      return 6;
+    default:
+      return 0;
+  }
+}
+
+constexpr size_t kOpcodeCount = 0
+#define CSMP_OP(name, operands) +1
+#include "eval/ops.def"
+    ;
+
+inline constexpr auto kThreadedHandler = [] {
+  std::array<uint8_t, 256> t{};
+  for (size_t i = 0; i < kOpcodeCount; ++i) t[i] = ThreadedHandler(static_cast<Opcode>(i));
+  return t;
+}();
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+template <class A>
+void ExecuteWith(const Block& block, double* slots, Runtime* rt) {
+  if (!block.jump_units.empty()) return RunJumps<A>(block, slots, rt, [](size_t) { return true; });
+  const size_t n = block.code.size();
+  if (n == 0) return;
+  static void* const kGo[] = {&&run, &&mov, &&add, &&sub, &&mul, &&div, &&neg};
+  double* const s = slots;
+  const Instr* const code = block.code.data();
+  const Instr* const end = code + n;
+  const Instr* in = code;
+#define CSMP_DISPATCH() goto* kGo[kThreadedHandler[static_cast<uint8_t>(in->op)]]
+#define CSMP_NEXT()        \
+  if (++in == end) return; \
+  CSMP_DISPATCH()
+  CSMP_DISPATCH();
+mov:
+  s[in->dst] = s[in->a];
+  CSMP_NEXT();
+add:
+  s[in->dst] = A::Add(s[in->a], s[in->b]);
+  CSMP_NEXT();
+sub:
+  s[in->dst] = A::Sub(s[in->a], s[in->b]);
+  CSMP_NEXT();
+mul:
+  s[in->dst] = A::Mul(s[in->a], s[in->b]);
+  CSMP_NEXT();
+div:
+  s[in->dst] = A::Div(s[in->a], s[in->b]);
+  CSMP_NEXT();
+neg:
+  s[in->dst] = -s[in->a];
+  CSMP_NEXT();
+run : {
+  const size_t pc = Run<A>(block, static_cast<size_t>(in - code), s, rt);
+  if (pc >= n) return;
+  in = code + pc;
+  CSMP_DISPATCH();
+}
+#undef CSMP_NEXT
+#undef CSMP_DISPATCH
+}
+#pragma GCC diagnostic pop
+
+#else
+
 template <class A>
 void ExecuteWith(const Block& block, double* slots, Runtime* rt) {
   if (!block.jump_units.empty()) return RunJumps<A>(block, slots, rt, [](size_t) { return true; });
@@ -1096,6 +1184,8 @@ void ExecuteWith(const Block& block, double* slots, Runtime* rt) {
     ++pc;
   }
 }
+
+#endif
 
 }  // namespace
 
