@@ -59,7 +59,6 @@ int RootCallback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data);
 int EwtCallback(N_Vector y, N_Vector ewt, void* user_data);
 int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data,
                 N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
-int StepDoneCallback(sunrealtype t, N_Vector y, void* user_data);
 void ErrorCallback(int code, const char* module, const char* function, char* msg, void* data);
 
 enum class StepOutcome { kReached, kStopTime, kRoot, kError };

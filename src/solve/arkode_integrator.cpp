@@ -61,7 +61,6 @@ bool ErkBackend::Setup(SUNContext ctx, N_Vector y0) {
   if (!Ok(ERKStepSetUserData(m, cb_)) || !Ok(ERKStepWFtolerances(m, EwtCallback))) return false;
   if (!Ok(ERKStepSetTableNum(m, ARKODE_DORMAND_PRINCE_7_4_5))) return false;
   cb_->tolerance_scale = kRksToleranceScale;
-  if (!Ok(ERKStepSetPostprocessStepFn(m, StepDoneCallback))) return false;
   if (!Ok(ERKStepSetMaxNumSteps(m, -1))) return false;  // negative: no mxstep limit
   if (s_->delmin > 0 && !Ok(ERKStepSetMinStep(m, s_->delmin))) return false;
   if (s_->delmax > 0 && !Ok(ERKStepSetMaxStep(m, s_->delmax))) return false;
@@ -125,6 +124,12 @@ StepOutcome ErkBackend::OneStep(double tout, N_Vector y, double* t_reached) {
     if (!Ok(ERKStepSetInitStep(mem_.get(), s_->delt > 0 ? s_->delt : 0.0)))
       return StepOutcome::kError;
   }
+  // ERKStep reports the failing stage time on an error and the last good state: keep
+  // the time of that state, the end of the step just taken (not *t_reached, which is
+  // the root's time at a root). Read here rather than in a post-step hook: with such a
+  // hook ERKStep evaluates the right-hand side afresh at every step's end instead of
+  // reusing Dormand-Prince's last stage, one evaluation in seven.
+  ERKStepGetCurrentTime(mem_.get(), &cb_->step_end);
   if (flag == ARK_ROOT_RETURN) return StepOutcome::kRoot;
   if (flag == ARK_TSTOP_RETURN) return StepOutcome::kStopTime;
   return StepOutcome::kReached;

@@ -119,13 +119,6 @@ int JacCallback(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* use
   return 0;
 }
 
-// ERKStep reports the failing stage time on an error and the last good state; this
-// keeps the time that belongs to that state.
-int StepDoneCallback(sunrealtype t, N_Vector /*y*/, void* user_data) {
-  Data(user_data).step_end = t;
-  return 0;
-}
-
 void ErrorCallback(int code, const char* /*module*/, const char* /*function*/, char* msg,
                    void* data) {
   if (code < 0) static_cast<CallbackData*>(data)->solver_message = msg;
