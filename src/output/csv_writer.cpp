@@ -2,7 +2,6 @@
 // "run,<varied...>,TIME,<columns...>", one per output time, with every number
 // in its shortest round-trip form. Runs whose header would differ start a new
 // header block after a blank line (docs/output.md).
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <iterator>
@@ -35,11 +34,13 @@ void AppendCsvField(Buffer& b, std::string_view field) {
   b.push_back('"');
 }
 
-// fmt's "{}" is the shortest string that reads back as the same double
-// (Dragonbox); NaN and infinities come out as nan, inf, -inf.
-// Written straight into the buffer with the format compiled: a number is most of what a
-// CSV row costs (a third of a small deck's run went to the generic path).
-void AppendNumber(Buffer& b, double v) { fmt::format_to(fmt::appender(b), FMT_COMPILE("{}"), v); }
+// The shortest string that reads back as the same double, as fmt's "{}" writes it
+// (WriteShortest); NaN and infinities come out as nan, inf, -inf. A number is most of
+// what a CSV row costs.
+void AppendNumber(Buffer& b, double v) {
+  char text[kShortestMax];
+  b.append(text, WriteShortest(v, text));
+}
 
 class CsvWriter final : public Observer {
  public:

@@ -22,7 +22,8 @@ using Buffer = fmt::memory_buffer;
 // Shortest round-trip form; JSON has no NaN or infinity, so those are null.
 void AppendNumber(Buffer& b, double v) {
   if (std::isfinite(v)) {
-    fmt::format_to(std::back_inserter(b), "{}", v);
+    char text[kShortestMax];
+    b.append(text, WriteShortest(v, text));
   } else {
     b.append(std::string_view("null"));
   }

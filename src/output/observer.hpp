@@ -113,6 +113,13 @@ std::unique_ptr<Observer> MakeCsvWriter(std::ostream& os);
 /// One JSON document with every run (metadata, parameters, columns, rows).
 std::unique_ptr<Observer> MakeJsonWriter(std::ostream& os);
 
+/// Room WriteShortest needs: "-1.2345678901234567e-308" and one to spare.
+inline constexpr int kShortestMax = 25;
+/// Writes v as fmt's "{}" writes a double: the shortest text that reads back as v, in
+/// fixed notation for decimal exponents -4..15 ("0.00012", "1500", "2.5"), else as
+/// d.ddde+XX ("1e-05", "1.5e+16"); "nan", "inf", "-inf", "-0". Returns one past the end.
+char* WriteShortest(double v, char* out);
+
 /// CSMP's printed number: 5 significant digits, leading zero dropped
 /// (".48771", "1.9025", "10436.", "9.6464E-02").
 std::string FormatValue(double v);

@@ -62,7 +62,8 @@ const char* ReasonName(RunEnd::Reason r) {
 
 void AppendNumber(Buffer& b, double v, std::string_view not_finite) {
   if (std::isfinite(v)) {
-    fmt::format_to(std::back_inserter(b), "{}", v);
+    char text[kShortestMax];
+    b.append(text, WriteShortest(v, text));
   } else {
     b.append(not_finite);
   }
