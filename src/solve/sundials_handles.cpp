@@ -41,16 +41,30 @@ sunrealtype WeightedMaxNorm(N_Vector x, N_Vector w) {
 
 void UseWeightedMaxNorm(N_Vector v) { v->ops->nvwrmsnorm = WeightedMaxNorm; }
 
-Vector MakeStateVector(size_t n, SUNContext ctx) {
-  Vector v(N_VNew_Serial(static_cast<sunindextype>(n), ctx));
-  if (v) UseWeightedMaxNorm(v.get());
+namespace {
+
+// The serial vector's fused operations (off by default): a linear combination of k
+// vectors is then one pass over the data instead of a scaling and k - 1 calls of
+// N_VLinearSum, each with its own pass and call overhead. Each element gets the same
+// operations in the same order either way (c0*x0, then + ci*xi for i = 1, 2, ...), so
+// the results are the same to the bit. Clones inherit the setting and the norm.
+Vector Prepared(N_Vector raw) {
+  Vector v(raw);
+  if (v) {
+    N_VEnableFusedOps_Serial(v.get(), SUNTRUE);
+    UseWeightedMaxNorm(v.get());
+  }
   return v;
 }
 
+}  // namespace
+
+Vector MakeStateVector(size_t n, SUNContext ctx) {
+  return Prepared(N_VNew_Serial(static_cast<sunindextype>(n), ctx));
+}
+
 Vector MakeStateVectorOver(double* data, size_t n, SUNContext ctx) {
-  Vector v(N_VMake_Serial(static_cast<sunindextype>(n), data, ctx));
-  if (v) UseWeightedMaxNorm(v.get());
-  return v;
+  return Prepared(N_VMake_Serial(static_cast<sunindextype>(n), data, ctx));
 }
 
 }  // namespace csmp::solve::sundials
