@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "base/finite.hpp"
 #include "solve/solver.hpp"
 
 namespace csmp::solve {
@@ -17,8 +18,6 @@ inline int FirstNonFinite(const double* v, size_t n) {
   }
   return -1;
 }
-
-inline bool AllFinite(const double* v, size_t n) { return FirstNonFinite(v, n) < 0; }
 
 /// dy/dt at (t, y) into ydot. Returns nullptr on success, else why it failed.
 inline const char* EvaluateDerivatives(OdeSystem& system, double t, const double* y, double* ydot,
