@@ -95,6 +95,9 @@ ratios() {
   local rows=(
     "M1 ship, one run (RKS as written)|$csmp run $decks/m1_ship.csm --format csv|$peer ship"
     "M3 Van der Pol (STIFF)|$csmp run $decks/m3_vdp.csm --format csv|$peer vdp"
+    # CSMP's default DELMAX = PRDEL (1.0 here) holds csmp to 3000 steps or more; the peer
+    # has no step limit. This row gives csmp the same freedom (docs/performance.md).
+    "M3 Van der Pol, DELMAX=FINTIM (as free as the peer)|$csmp run $decks/m3_vdp.csm --format csv --set DELMAX=3000|$peer vdp"
     "M4 sweep, 1000 runs (PARAM list)|$csmp run $decks/m4_sweep_list.csm --format csv|$peer sweep"
     "M4 sweep, 1000 runs (END blocks)|$csmp run $decks/m4_sweep_ends.csm --format csv|$peer sweep"
     "M2 chain-10000 as written (RKS)|$csmp run $chain --format csv|$peer chain 10000"
