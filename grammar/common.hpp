@@ -10,6 +10,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -51,6 +52,53 @@ constexpr bool CanStartNumber(char c) { return IsDigit(c) || c == '.'; }
 
 /// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
 /// 2.5D0. A '.' that opens a dotted operator is left alone, so '1.EQ.2' scans '1'.
+/// Clinger's fast path: a constant whose significant digits make an integer m below 2^53
+/// and whose decimal exponent e is within 22 of zero is m * 10^e or m / 10^-e, both
+/// operands exact in double, so the one rounding of * or / is the correctly rounded
+/// value (what std::from_chars gives, at a small part of its cost: most constants of a
+/// deck are such). `s` is a scanned constant (digits, '.', E or D exponent); false when
+/// it is out of the fast path's reach.
+inline bool ExactDecimal(std::string_view s, double& out) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  uint64_t m = 0;
+  int digits = 0, exp10 = 0;
+  size_t k = 0;
+  bool fraction = false;
+  for (; k < s.size(); ++k) {
+    const char c = s[k];
+    if (c == '.' && !fraction) {
+      fraction = true;
+      continue;
+    }
+    if (!IsDigit(c)) break;
+    if (fraction) --exp10;
+    if (m == 0 && c == '0') continue;  // leading zeros are not significant
+    if (++digits > 19) return false;
+    m = m * 10 + static_cast<uint64_t>(c - '0');
+  }
+  if (k < s.size()) {  // the exponent: E or D, a sign, digits (ScanNumber checked them)
+    ++k;
+    const bool negative = k < s.size() && s[k] == '-';
+    if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
+    int e = 0;
+    for (; k < s.size(); ++k) {
+      e = e * 10 + (s[k] - '0');
+      if (e > 400) return false;
+    }
+    exp10 += negative ? -e : e;
+  }
+  if (m == 0) {
+    out = 0;
+    return true;
+  }
+  if (m > (uint64_t{1} << 53) || exp10 < -22 || exp10 > 22) return false;
+  const double mantissa = static_cast<double>(m);
+  out = exp10 >= 0 ? mantissa * kPow10[exp10] : mantissa / kPow10[-exp10];
+  return true;
+}
+
 inline ScannedNumber ScanNumber(std::string_view s) {
   // Most calls are at a name, a blank or an operator: answered before any scanning.
   if (s.empty() || !CanStartNumber(s[0])) return {};
@@ -73,6 +121,8 @@ inline ScannedNumber ScanNumber(std::string_view s) {
       i = j;
     }
   }
+  // Most constants: exact, in range, neither overflow nor underflow.
+  if (double exact = 0; ExactDecimal(s.substr(0, i), exact)) return {i, exact, !dot && !exponent};
   // A nonzero digit before the exponent: a literal that reads as 0 underflowed.
   bool nonzero = false;
   for (size_t k = 0; k < i && s[k] != 'E' && s[k] != 'D'; ++k)

@@ -55,6 +55,20 @@ void PrintDiagnostics(const DiagnosticSink& diag, const SourceSet& sources, size
   std::cerr << RenderDiagnostics(diag, sources, from);
 }
 
+// Freeing the model of a large deck node by node costs about a fortieth of reading it
+// (chain-10000: 28 M of 1.09 G instructions), and the process is about to end: the
+// model a command still holds at its end is left to the exit, as compilers leave their
+// syntax trees. It stays reachable from this pointer, so LeakSanitizer does not count it.
+sema::Model* model_left_to_exit = nullptr;
+
+struct ModelLeftToExit {
+  std::optional<sema::Model>& model;
+  ~ModelLeftToExit() {
+    if (model && model_left_to_exit == nullptr)
+      model_left_to_exit = new sema::Model(std::move(*model));
+  }
+};
+
 // Reads, parses and analyzes a deck. Returns the exit code on failure.
 int LoadModel(const CommonArgs& args, SourceSet& sources, DiagnosticSink& diag,
               std::optional<sema::Model>& model,
@@ -229,6 +243,7 @@ int Run(const CommonArgs& common, const RunArgs& args) {
   SourceSet sources;
   DiagnosticSink diag;
   std::optional<sema::Model> model;
+  ModelLeftToExit keep{model};
   driver::Options options;
   std::vector<SetValue> sets;
   sweep::Request request;
@@ -371,6 +386,7 @@ int Check(const CommonArgs& common) {
   SourceSet sources;
   DiagnosticSink diag;
   std::optional<sema::Model> model;
+  ModelLeftToExit keep{model};
   int rc = LoadModel(common, sources, diag, model);
   // What `run` refuses before any run, `check` refuses too.
   if (rc == kExitOk && !driver::CheckTimers(*model, {}, diag)) rc = kExitDeckError;

@@ -49,6 +49,31 @@ TEST(ParseNumber, RandomConstantsAreReadAsStrtodReadsThem) {
   }
 }
 
+// The constants decks are made of, which the scanner reads without the C library when
+// their digits and exponent allow an exact computation (ExactDecimal): short, with
+// leading and trailing zeros, exponents around the fast path's limit of 22.
+TEST(ParseNumber, ShortConstantsAreReadAsStrtodReadsThem) {
+  std::mt19937_64 gen(20261218);
+  std::uniform_int_distribution<int> digit(0, 9), length(0, 9), zeros(0, 3), exponent(-40, 40),
+      kind(0, 3);
+  for (int i = 0; i < 200000; ++i) {
+    std::string t(static_cast<size_t>(zeros(gen)), '0');
+    for (int k = length(gen); k > 0; --k) t += static_cast<char>('0' + digit(gen));
+    if (kind(gen) > 0) {
+      t += '.';
+      for (int k = length(gen); k > 0; --k) t += static_cast<char>('0' + digit(gen));
+      t += std::string(static_cast<size_t>(zeros(gen)), '0');
+    }
+    if (t.empty() || t == ".") t = "0" + t;
+    if (int e = kind(gen); e > 1) t += (e == 3 ? "D" : "E") + std::to_string(exponent(gen));
+    ExpectSameAsStrtod(t);
+  }
+  for (const char* t : {"9007199254740992", "9007199254740993", "9007199254740993.0E0", "1E22",
+                        "1E23", "123.456E-20", "0.000000000000000000000001", "1.5D-22",
+                        "4503599627370497.5", "0.1E-21", "00000.00001"})
+    ExpectSameAsStrtod(t);
+}
+
 TEST(ParseNumber, OverflowAndUnderflowAreFlagged) {
   EXPECT_TRUE(ScanNumber("1.0E400").overflow);
   EXPECT_FALSE(ScanNumber("1.0E400").underflow);
