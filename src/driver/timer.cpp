@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
-#include <set>
 #include <utility>
 
 namespace csmp::driver {
@@ -192,13 +191,18 @@ std::pair<std::string, SourceLoc> TimerProblem(const sema::RunSpec& run, sema::M
 // A state whose error bound ABSERR + RELERR*|Y| is zero: no step can meet it.
 std::pair<std::string, SourceLoc> ZeroBound(const sema::Model& model, const sema::RunSpec& run,
                                             const CheckOptions& o) {
-  std::set<sema::SymbolId> states;
-  for (const auto& [id, v] : run.relerr) states.insert(id);
-  for (const auto& [id, v] : run.abserr) states.insert(id);
-  for (sema::SymbolId id : states) {
-    auto rel = run.relerr.find(id), abs = run.abserr.find(id);
-    const bool rel_zero = o.relerr ? *o.relerr == 0 : rel != run.relerr.end() && rel->second == 0;
-    const bool abs_zero = o.abserr ? *o.abserr == 0 : abs != run.abserr.end() && abs->second == 0;
+  // Every state either list names, in order: the two sorted maps walked side by side.
+  auto rel = run.relerr.begin(), abs = run.abserr.begin();
+  while (rel != run.relerr.end() || abs != run.abserr.end()) {
+    const bool rel_first =
+        abs == run.abserr.end() || (rel != run.relerr.end() && rel->first <= abs->first);
+    const sema::SymbolId id = rel_first ? rel->first : abs->first;
+    const bool has_rel = rel != run.relerr.end() && rel->first == id;
+    const bool has_abs = abs != run.abserr.end() && abs->first == id;
+    const bool rel_zero = o.relerr ? *o.relerr == 0 : has_rel && rel->second == 0;
+    const bool abs_zero = o.abserr ? *o.abserr == 0 : has_abs && abs->second == 0;
+    if (has_rel) ++rel;
+    if (has_abs) ++abs;
     if (!rel_zero || !abs_zero) continue;
     const std::string& name = model.symbols[static_cast<size_t>(id)].name;
     if (o.relerr || o.abserr) {

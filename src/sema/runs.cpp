@@ -371,9 +371,10 @@ class RunBuilder {
     return s.substr(b, s.find_last_not_of(' ') - b + 1);
   }
 
-  /// The values of a data item: one, or a list with n*v meaning v repeated n times.
-  std::vector<double> Values(const ast::DataItem& item, SourceLoc loc) {
-    std::vector<double> out;
+  /// The values of a data item into `out`: one, or a list with n*v meaning v repeated n
+  /// times; empty after an error (reported).
+  void Values(const ast::DataItem& item, SourceLoc loc, std::vector<double>& out) {
+    out.clear();
     auto add = [&](const ast::DataValue& v, bool in_list) {
       SourceLoc vloc = v.loc.valid() ? v.loc : loc;
       if (v.repeat && !in_list) {
@@ -400,22 +401,23 @@ class RunBuilder {
     };
     const auto& rhs = item.rhs.get();
     if (const auto* v = boost::get<ast::DataValue>(&rhs)) {
-      if (!add(*v, false)) return {};
+      if (!add(*v, false)) out.clear();
     } else if (const auto* l = boost::get<ast::DataList>(&rhs)) {
       if (l->values.empty()) {
         ctx_.diag.Error(loc, fmt::format("no value for '{}'", item.name.name));
-        return {};
+        return;
       }
       for (const ast::DataValue& x : l->values) {
-        if (!add(x, true)) return {};
+        if (!add(x, true)) return out.clear();
       }
     }
-    return out;
   }
 
   void DataItem(Keyword k, const ast::DataItem& item, SourceLoc card) {
     SourceLoc loc = item.loc.valid() ? item.loc : card;
-    std::vector<double> values = Values(item, loc);
+    // One buffer for every item: a deck's data cards are tens of thousands of items.
+    std::vector<double>& values = values_;
+    Values(item, loc, values);
     if (values.empty()) return;
     switch (k) {
       case Keyword::kTimer:
@@ -437,7 +439,7 @@ class RunBuilder {
     return false;
   }
 
-  void Data(const ast::DataItem& item, std::vector<double> values, SourceLoc loc) {
+  void Data(const ast::DataItem& item, std::vector<double>& values, SourceLoc loc) {
     if (!item.subscripts.empty() || ctx_.FindArray(item.name.name) != nullptr) return;  // reported
     SymbolId id = ctx_.Lookup(item.name.name);
     if (id == kNoSymbol || ctx_.IsSystem(id)) return;  // reported by the statement pass
@@ -456,7 +458,7 @@ class RunBuilder {
       return;
     }
     state_.SetData(id, values.front());  // keeps the data in the order given
-    multi_ = MultiValue{id, std::move(values), loc};
+    multi_ = MultiValue{id, values, loc};
   }
 
   /// TIMER names the system variables by the names RENAME gave them (S/360 CSMP's
@@ -525,7 +527,8 @@ class RunBuilder {
 
   void ErrorItem(Keyword k, std::map<SymbolId, double>& into, const ast::DataItem& item,
                  const std::vector<double>& values, SourceLoc loc) {
-    std::vector<SymbolId> ids = ErrorTargets(k, item, loc);
+    std::vector<SymbolId>& ids = ids_;  // one buffer for every item, as values_
+    ErrorTargets(k, item, loc, ids);
     if (ids.empty() || !Single(k, item, values, loc)) return;
     if (values.front() < 0) {
       ctx_.diag.Error(loc, fmt::format("{} for '{}' must not be negative", ast::KeywordSpelling(k),
@@ -538,21 +541,24 @@ class RunBuilder {
     }
   }
 
-  /// The integrator outputs a RELERR/ABSERR item names: X, or Y(2), Y(1-3) or the whole
-  /// array Y of an array integrator (one bound each); empty after an error (reported).
-  std::vector<SymbolId> ErrorTargets(Keyword k, const ast::DataItem& item, SourceLoc loc) {
+  /// The integrator outputs a RELERR/ABSERR item names, into `ids`: X, or Y(2), Y(1-3)
+  /// or the whole array Y of an array integrator (one bound each); empty after an error
+  /// (reported).
+  void ErrorTargets(Keyword k, const ast::DataItem& item, SourceLoc loc,
+                    std::vector<SymbolId>& ids) {
+    ids.clear();
     const std::string& name = item.name.name;
     if (!item.subscripts.empty() || ctx_.FindArray(name) != nullptr) {
-      std::vector<SymbolId> ids = ctx_.ListElements(name, item.subscripts, loc);
+      ids = ctx_.ListElements(name, item.subscripts, loc);
       for (SymbolId id : ids) {
         if (ctx_.model.symbols[id].kind == SymbolKind::kState) continue;
         // The whole array named: the array is what is not an integrator output.
         ctx_.diag.Error(loc, fmt::format("{} names '{}', which is not an integrator output",
                                          ast::KeywordSpelling(k),
                                          item.subscripts.empty() ? name : ctx_.Name(id)));
-        return {};
+        return ids.clear();
       }
-      return ids;
+      return;
     }
     SymbolId id = ctx_.Lookup(name);
     if (id == kNoSymbol || ctx_.model.symbols[id].kind != SymbolKind::kState) {
@@ -560,9 +566,9 @@ class RunBuilder {
           ctx_.diag.Error(loc, fmt::format("{} names '{}', which is not an integrator output",
                                            ast::KeywordSpelling(k), name));
       Context::SuggestName(d, loc, name, StateNames());
-      return {};
+      return;
     }
-    return {id};
+    ids.push_back(id);
   }
 
   std::vector<std::string> StateNames() const {
@@ -653,6 +659,8 @@ class RunBuilder {
   Context& ctx_;
   RunState state_;
   MultiValue multi_;
+  std::vector<double> values_;                       ///< the values of the data item being read
+  std::vector<SymbolId> ids_;                        ///< the integrators a RELERR/ABSERR item names
   std::map<std::string, SourceLoc> given_in_block_;  ///< data and TIMER names given so far
   std::vector<SourceLoc> incon_locs_;                ///< INCON cards of the block being read
   size_t block_start_ = 0;     ///< index of the first run of the block being read
