@@ -211,14 +211,24 @@ class ExpressionReader {
     const It s = Skip(p);
     It q = p;
     // The first operand goes straight into `out`: most levels have no operator, and an
-    // operand moved up through seven levels costs a variant move at each.
+    // operand moved up through seven levels costs a variant move at each. The level's
+    // node is made only when an operator follows (Operators).
     if (!(this->*sub)(q, out)) return false;
+    const It t = Skip(q);
+    ast::OpCode code{};
+    const size_t n = max_ops == 0 ? 0 : (this->*op)(t, code);
+    if (n != 0) return Operators(p, out, s, t, n, code, op, rhs, max_ops);
+    p = q;
+    return true;
+  }
+
+  /// The rest of Level once an operator of length n and code `code` is found at t.
+  template <typename Op, typename Rhs>
+  bool Operators(It& p, ast::Operand& out, It s, It t, size_t n, ast::OpCode code, Op op, Rhs rhs,
+                 size_t max_ops) const {
     ast::Expression level;
-    while (level.rest.size() < max_ops) {
-      const It t = Skip(q);
-      ast::OpCode code{};
-      const size_t n = (this->*op)(t, code);
-      if (n == 0) break;
+    It q;
+    for (;;) {
       It r = t + static_cast<std::ptrdiff_t>(n);
       ast::Operation operation;
       operation.loc = At(t);
@@ -227,13 +237,16 @@ class ExpressionReader {
         Fail(t + static_cast<std::ptrdiff_t>(n), "expression");
       level.rest.push_back(std::move(operation));
       q = r;
+      if (level.rest.size() >= max_ops) break;
+      t = Skip(q);
+      code = {};
+      n = (this->*op)(t, code);
+      if (n == 0) break;
     }
     p = q;
-    if (!level.rest.empty()) {
-      level.first = std::move(out);
-      level.loc = At(s);
-      out = Node(std::move(level));
-    }
+    level.first = std::move(out);
+    level.loc = At(s);
+    out = Node(std::move(level));
     return true;
   }
 
