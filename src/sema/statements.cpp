@@ -341,6 +341,7 @@ class Collector {
     } else if (call != nullptr && call->function.name == "MODINT") {
       ModeIntegrator(*call, eq);
     } else {
+      eq.uses.reserve(8);  // most statements read a few names: one allocation, not four
       std::optional<Expr> v = ConvertExpression(a.value, ctx_, eq.uses);
       eq.dropped = !v;
       if (v) eq.value = std::move(*v);
