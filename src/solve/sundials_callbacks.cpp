@@ -8,6 +8,9 @@
 
 #include <cfloat>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "solve/adaptive_backend.hpp"
 #include "solve/evaluation.hpp"
@@ -62,20 +65,41 @@ int RootCallback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) {
 
 // w_i = 1 / (ABSERR_i + RELERR_i * |y_i|): with the max norm of sundials_handles the
 // step is accepted when |err_i| <= ABSERR_i + RELERR_i * |y_i| for every i (CSMP's rule).
+// Two states at a time where SSE2 is there (x86-64 always), with the same operations in
+// the same order as one at a time: the solvers ask for the weights at every step.
 int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   CallbackData& cb = Data(user_data);
   const sunrealtype* yd = N_VGetArrayPointer_Serial(y);
   sunrealtype* wd = N_VGetArrayPointer_Serial(ewt);
-  for (size_t i = 0; i < cb.n; ++i) {
-    const double bound = cb.tolerance_scale * (cb.abserr[i] + cb.relerr[i] * std::fabs(yd[i]));
-    if (!(bound > 0) || !std::isfinite(bound)) {
-      Fail(cb, std::nan(""),
-           "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
-      return -1;  // the weights are the accepted state's: nothing to retry
-    }
+  const double* abserr = cb.abserr;
+  const double* relerr = cb.relerr;
+  const double scale = cb.tolerance_scale;
+  bool ok = true;
+  size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  const __m128d vscale = _mm_set1_pd(scale), zero = _mm_setzero_pd();
+  const __m128d one = _mm_set1_pd(1.0), huge = _mm_set1_pd(DBL_MAX);
+  __m128d good = _mm_castsi128_pd(_mm_set1_epi64x(-1));
+  for (; i + 2 <= cb.n; i += 2) {
+    const __m128d magnitude = _mm_and_pd(_mm_loadu_pd(yd + i), abs_mask);
+    const __m128d bound = _mm_mul_pd(
+        vscale,
+        _mm_add_pd(_mm_loadu_pd(abserr + i), _mm_mul_pd(_mm_loadu_pd(relerr + i), magnitude)));
+    // 0 < bound <= DBL_MAX: false for zero, negative, infinite and NaN bounds.
+    good = _mm_and_pd(good, _mm_and_pd(_mm_cmpgt_pd(bound, zero), _mm_cmple_pd(bound, huge)));
+    _mm_storeu_pd(wd + i, _mm_div_pd(one, bound));
+  }
+  ok = _mm_movemask_pd(good) == 3;
+#endif
+  for (; i < cb.n; ++i) {
+    const double bound = scale * (abserr[i] + relerr[i] * std::fabs(yd[i]));
+    ok = ok && bound > 0 && std::isfinite(bound);
     wd[i] = 1.0 / bound;
   }
-  return 0;
+  if (ok) return 0;
+  Fail(cb, std::nan(""), "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
+  return -1;  // the weights are the accepted state's: nothing to retry
 }
 
 // METHOD STIFF's exact Jacobian into CVODE's matrix: dense column by column, or the

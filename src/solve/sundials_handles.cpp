@@ -6,6 +6,9 @@
 #include <nvector/nvector_serial.h>
 
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace csmp::solve::sundials {
 
@@ -25,16 +28,37 @@ Context MakeContext() {
 
 namespace {
 
+// max_i |x_i w_i|, NaN when any product is NaN (the step is then rejected; a plain max
+// would drop it). A max is the same in any order, so the entries go two at a time where
+// SSE2 is there (x86-64 always): CVODE takes this norm several times a step, and on a
+// model of many states it was the largest cost after the vector sums. The NaN test is
+// a sum of the |x_i w_i|, which is NaN exactly when one of them is (they are >= 0).
 sunrealtype WeightedMaxNorm(N_Vector x, N_Vector w) {
   const sunindextype n = N_VGetLength_Serial(x);
   const sunrealtype* xd = N_VGetArrayPointer_Serial(x);
   const sunrealtype* wd = N_VGetArrayPointer_Serial(w);
-  sunrealtype norm = 0;
-  for (sunindextype i = 0; i < n; ++i) {
-    const sunrealtype a = std::fabs(xd[i] * wd[i]);
-    if (!(a <= norm)) norm = a;  // written so that a NaN propagates (fmax would drop it)
+  sunindextype i = 0;
+  double norm = 0, sum = 0;
+#if defined(__SSE2__)
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+  __m128d vmax = _mm_setzero_pd(), vsum = _mm_setzero_pd();
+  for (; i + 2 <= n; i += 2) {
+    const __m128d a = _mm_and_pd(_mm_mul_pd(_mm_loadu_pd(xd + i), _mm_loadu_pd(wd + i)), abs_mask);
+    vmax = _mm_max_pd(vmax, a);
+    vsum = _mm_add_pd(vsum, a);
   }
-  return norm;
+  double lanes[2];
+  _mm_storeu_pd(lanes, vmax);
+  norm = lanes[0] > lanes[1] ? lanes[0] : lanes[1];
+  _mm_storeu_pd(lanes, vsum);
+  sum = lanes[0] + lanes[1];
+#endif
+  for (; i < n; ++i) {
+    const double a = std::fabs(xd[i] * wd[i]);
+    norm = a > norm ? a : norm;
+    sum += a;
+  }
+  return std::isnan(sum) ? sum : norm;
 }
 
 }  // namespace
