@@ -139,6 +139,7 @@ class RunExecutor {
                  const std::vector<double>& before, const eval::Runtime& rt_before);
   void AddFortranError(Diagnostic& d);
   /// Reports a failed run; returns the short reason for the table's closing line.
+  std::string ReportBoundFailure(const sema::RunSpec& run, const solve::Result& r, double time);
   std::string ReportFailure(const sema::RunSpec& run, const solve::Result& r,
                             const ModelSystem& system);
   /// The first statement of DYNAMIC whose value is NaN or infinite after an evaluation.
@@ -306,6 +307,17 @@ std::string QuotedName(const std::string& what) {
   return b == std::string::npos ? "" : what.substr(a + 1, b - a - 1);
 }
 
+// S/360 CSMP's bounds for a state the deck gives none (docs/methods.md §3).
+constexpr double kDefaultRelErr = 1e-4, kDefaultAbsErr = 1e-3;
+
+// The RELERR or ABSERR a state runs with: the command line's, else the deck's, else
+// the default.
+double StateBound(const std::optional<double>& option, const std::map<sema::SymbolId, double>& deck,
+                  sema::SymbolId state, double fallback) {
+  auto it = deck.find(state);
+  return option.value_or(it != deck.end() ? it->second : fallback);
+}
+
 // A value in a message: NaN and infinities by name (fmt would say "-nan").
 std::string ShowValue(double v) {
   if (std::isnan(v)) return "NaN";
@@ -324,6 +336,29 @@ std::pair<double, std::string> SplitSolverMessage(const std::string& msg, double
   return {t_end, msg};
 }
 
+// A state whose error bound ABSERR + RELERR*|Y| is zero (ABSERR 0 while Y is 0) or not
+// finite at the start of a step: named, with its bounds and where the deck gives them.
+std::string RunExecutor::ReportBoundFailure(const sema::RunSpec& run, const solve::Result& r,
+                                            double time) {
+  const sema::SymbolId id = prog_.state_slots[static_cast<size_t>(r.bound_state)];
+  const sema::Symbol& s = model_.symbols[id];
+  const double rel = StateBound(opt_.relerr, run.relerr, id, kDefaultRelErr);
+  const double abs = StateBound(opt_.abserr, run.abserr, id, kDefaultAbsErr);
+  std::string what = fmt::format(
+      "the error bound ABSERR + RELERR*|Y| of '{}' is {} (ABSERR {}, RELERR {}, {} = {}), "
+      "which no step can meet",
+      s.name, std::isfinite(abs + rel * std::fabs(r.bad_value)) ? "zero" : "not finite",
+      ShowValue(abs), ShowValue(rel), s.name, ShowValue(r.bad_value));
+  Diagnostic& d = diag_.Error(
+      run.end_loc,
+      fmt::format("run {}: simulation failed at TIME = {:.6g}: {}", run.index, time, what));
+  auto loc = run.bound_locs.find(id);
+  if (loc != run.bound_locs.end())
+    DiagnosticSink::AddNote(d, loc->second,
+                            fmt::format("the bounds of '{}' are given here", s.name));
+  return what;
+}
+
 // The FORTRAN runtime error behind a failure, if there was one, as a note.
 void RunExecutor::AddFortranError(Diagnostic& d) {
   if (!opt_.fortran || !opt_.fortran->error()) return;
@@ -334,6 +369,8 @@ void RunExecutor::AddFortranError(Diagnostic& d) {
 std::string RunExecutor::ReportFailure(const sema::RunSpec& run, const solve::Result& r,
                                        const ModelSystem& system) {
   auto [time, why] = SplitSolverMessage(r.message, r.t_end);
+  if (r.bound_state >= 0 && static_cast<size_t>(r.bound_state) < prog_.state_slots.size())
+    return ReportBoundFailure(run, r, time);
   if (!system.failed() && r.bad_state >= 0) {  // a step's update left a state without a value
     const sema::Symbol& s = model_.symbols[prog_.state_slots[static_cast<size_t>(r.bad_state)]];
     std::string what = fmt::format("state '{}' is {}", s.name, ShowValue(r.bad_value));
@@ -589,10 +626,8 @@ bool RunExecutor::Run(const sema::RunSpec& run, int run_count, solve::Stats& sta
   s.jacobian = opt_.jacobian;
   s.jacobian_check = opt_.jacobian_check;
   for (sema::SymbolId st : prog_.state_slots) {
-    auto rel = run.relerr.find(st);
-    auto abs = run.abserr.find(st);
-    s.relerr.push_back(opt_.relerr.value_or(rel != run.relerr.end() ? rel->second : 1e-4));
-    s.abserr.push_back(opt_.abserr.value_or(abs != run.abserr.end() ? abs->second : 1e-3));
+    s.relerr.push_back(StateBound(opt_.relerr, run.relerr, st, kDefaultRelErr));
+    s.abserr.push_back(StateBound(opt_.abserr, run.abserr, st, kDefaultAbsErr));
   }
 
   std::vector<sema::SymbolId> columns = run.print;

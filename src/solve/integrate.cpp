@@ -231,6 +231,7 @@ bool AdaptiveRun::Fail(double t_reached) {
     result_.message = fmt::format("at TIME = {:.10g}: {}", t, cb_.fail_reason);
     result_.bad_state = cb_.fail_state;
     result_.bad_value = cb_.fail_value;
+    result_.bound_state = cb_.bound_state;
     return false;
   }
   const double h = StepInMessage(cb_.solver_message);

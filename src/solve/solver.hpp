@@ -167,6 +167,9 @@ struct Result {
   std::string message;   ///< for kFailed: what went wrong, with the solver's flag name
   int bad_state = -1;    ///< for kFailed: the state that an update made NaN or infinite, if any
   double bad_value = 0;  ///< and its value
+  /// For kFailed: the state whose error bound ABSERR + RELERR*|Y| was zero or not finite
+  /// at the start of a step (no step can meet it), if that was why; bad_value is its Y.
+  int bound_state = -1;
   Stats stats;
 };
 

@@ -98,6 +98,12 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
     wd[i] = 1.0 / bound;
   }
   if (ok) return 0;
+  for (i = 0; i < cb.n; ++i) {  // the first state without a bound, for the message
+    const double bound = scale * (abserr[i] + relerr[i] * std::fabs(yd[i]));
+    if (!(bound > 0 && std::isfinite(bound))) break;
+  }
+  cb.bound_state = static_cast<int>(i);
+  cb.fail_value = i < cb.n ? yd[i] : 0.0;
   Fail(cb, std::nan(""), "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
   return -1;  // the weights are the accepted state's: nothing to retry
 }

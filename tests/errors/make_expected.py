@@ -1504,6 +1504,15 @@ E.update({
   'macro_body_error_once': [(2, 32, 'error', "unknown function 'FILTR'",
                              [(5, 9, "in expansion of macro 'LAG' called here")])],
 })
+# A state's error bound ABSERR + RELERR*|X| is 0 at TIME 0 (ABSERR 0, X(0) = 0): the state
+# is named with its bounds, and the card that gives them.
+E.update({
+  'error_bound_zero_at_start': [(8, 1, 'error', "run 1: simulation failed at TIME = 0: the error "
+                                "bound ABSERR + RELERR*|Y| of 'X' is zero (ABSERR 0, RELERR "
+                                "0.0001, X = 0), which no step can meet",
+                                [(5, 8, "the bounds of 'X' are given here")])],
+})
+EXIT.update({'error_bound_zero_at_start': 1})
 # -- end of diagnostics --
 
 
