@@ -113,8 +113,9 @@ std::unique_ptr<Observer> MakeCsvWriter(std::ostream& os);
 /// One JSON document with every run (metadata, parameters, columns, rows).
 std::unique_ptr<Observer> MakeJsonWriter(std::ostream& os);
 
-/// Room WriteShortest needs: "-1.2345678901234567e-308" and one to spare.
-inline constexpr int kShortestMax = 25;
+/// Room WriteShortest needs: the longest text is 24 characters ("-1.2345678901234567e-308"),
+/// and it moves digits in copies of a fixed size that may write past the text's end.
+inline constexpr int kShortestMax = 48;
 /// Writes v as fmt's "{}" writes a double: the shortest text that reads back as v, in
 /// fixed notation for decimal exponents -4..15 ("0.00012", "1500", "2.5"), else as
 /// d.ddde+XX ("1e-05", "1.5e+16"); "nan", "inf", "-inf", "-0". Returns one past the end.
