@@ -70,7 +70,9 @@ char* WriteShortest(double v, char* out) {
   // past the returned end): no library call for a length known only at run time.
   // Hence the room kShortestMax asks for.
   const auto dec = fmt::detail::dragonbox::to_decimal(v);
-  char digits[32];
+  // The digits end at digits + 24; a copy of 24 bytes from the first of them reads at most
+  // to digits + 48 (one digit), hence the size, and the zeros make what it reads defined.
+  char digits[48] = {};
   const char* first = DigitsBackward(dec.significand, digits + 24);
   const int n = static_cast<int>(digits + 24 - first);
   const int output_exp = dec.exponent + n - 1;  // of d.ddd x 10^output_exp
