@@ -35,7 +35,7 @@ struct CallbackData {
   std::string fail_reason;
   int fail_state = -1;         ///< the first state that was NaN or infinite there, if that was why
   double fail_value = 0;       ///< and its value
-  int bound_state = -1;  ///< the first state whose error bound was zero or not finite
+  int bound_state = -1;        ///< the first state whose error bound was zero or not finite
   std::string solver_message;  ///< the last error message SUNDIALS reported
   double step_end = 0;         ///< where the last accepted step ended
   /// The solver controls each step's error to this fraction of ABSERR + RELERR*|Y|
