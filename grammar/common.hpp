@@ -50,8 +50,6 @@ struct ScannedNumber {
 /// A character a FORTRAN constant can start with (a digit, or the '.' of .5).
 constexpr bool CanStartNumber(char c) { return IsDigit(c) || c == '.'; }
 
-/// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
-/// 2.5D0. A '.' that opens a dotted operator is left alone, so '1.EQ.2' scans '1'.
 /// Clinger's fast path: a constant whose significant digits make an integer m below 2^53
 /// and whose decimal exponent e is within 22 of zero is m * 10^e or m / 10^-e, both
 /// operands exact in double, so the one rounding of * or / is the correctly rounded
@@ -99,6 +97,8 @@ inline bool ExactDecimal(std::string_view s, double& out) {
   return true;
 }
 
+/// A FORTRAN real or integer constant at the start of s: 3  1.  .5  1.E-3  1E5
+/// 2.5D0. A '.' that opens a dotted operator is left alone, so '1.EQ.2' scans '1'.
 inline ScannedNumber ScanNumber(std::string_view s) {
   // Most calls are at a name, a blank or an operator: answered before any scanning.
   if (s.empty() || !CanStartNumber(s[0])) return {};

@@ -475,7 +475,7 @@ constexpr const char* kVersion = "csmp 0.1.0";
 
 // The subcommands' option tables. Only the table of the subcommand named on the command
 // line is built (the others are listed by name for --help): CLI11's options cost about
-// 10 000 machine instructions each to make, and a small deck's whole run is a few
+// 15 000 machine instructions each to make, and a small deck's whole run is a few
 // milliseconds (docs/performance.md).
 void AddCommonOptions(CLI::App* cmd, CommonArgs& common) {
   cmd->add_option("deck", common.deck, "the CSMP deck")->required();

@@ -1068,8 +1068,11 @@ void RunJumps(const Block& block, double* s, Runtime* rt, Arrive arrive, Before 
 // of labels (labels as values, a GNU extension), which saves the switch's range test,
 // the jump back to the loop's head and the recomputation of the instruction's address:
 // 14 machine instructions an arithmetic opcode instead of 19 (GCC 12 -O2; it merges the
-// handlers' dispatch into one block). Elsewhere it is the same loop as a switch.
-#if defined(__GNUC__)
+// handlers' dispatch into one block). The project builds with GCC and Clang only (its
+// warning flags are theirs), so there is no second, switch-based copy of the loop.
+#if !defined(__GNUC__)
+#error "the evaluation loop needs labels as values (GCC or Clang)"
+#endif
 
 // The handler of each opcode in ExecuteWith's table: 0 is Run, the rest the arithmetic.
 constexpr uint8_t ThreadedHandler(Opcode op) {
@@ -1147,45 +1150,6 @@ run : {
 #undef CSMP_DISPATCH
 }
 #pragma GCC diagnostic pop
-
-#else
-
-template <class A>
-void ExecuteWith(const Block& block, double* slots, Runtime* rt) {
-  if (!block.jump_units.empty()) return RunJumps<A>(block, slots, rt, [](size_t) { return true; });
-  double* s = slots;
-  const Instr* code = block.code.data();
-  const size_t n = block.code.size();
-  for (size_t pc = 0; pc < n;) {
-    const Instr& in = code[pc];
-    switch (in.op) {
-      case Opcode::kMov:
-        s[in.dst] = s[in.a];
-        break;
-      case Opcode::kAdd:
-        s[in.dst] = A::Add(s[in.a], s[in.b]);
-        break;
-      case Opcode::kSub:
-        s[in.dst] = A::Sub(s[in.a], s[in.b]);
-        break;
-      case Opcode::kMul:
-        s[in.dst] = A::Mul(s[in.a], s[in.b]);
-        break;
-      case Opcode::kDiv:
-        s[in.dst] = A::Div(s[in.a], s[in.b]);
-        break;
-      case Opcode::kNeg:
-        s[in.dst] = -s[in.a];
-        break;
-      default:
-        pc = Run<A>(block, pc, s, rt);
-        continue;
-    }
-    ++pc;
-  }
-}
-
-#endif
 
 }  // namespace
 

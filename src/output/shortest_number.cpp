@@ -67,11 +67,11 @@ char* WriteShortest(double v, char* out) {
   // The shortest correctly rounded digits, as fmt's own writer takes them (fmt 9's
   // Dragonbox: no trailing zeros; 0 gives significand 0, exponent 0). They are moved
   // with copies of a fixed 24 bytes (what follows the digits is overwritten or lies
-  // past the returned end): no library call for a length known only at run time.
-  // Hence the room kShortestMax asks for.
+  // past the returned end): no library call for a length known only at run time. The
+  // digits end at digits + 24, so a copy from the first of them reads at most to
+  // digits + 48 (one digit; zeros, so that what it reads is defined), and writes within
+  // the room kShortestMax asks for.
   const auto dec = fmt::detail::dragonbox::to_decimal(v);
-  // The digits end at digits + 24; a copy of 24 bytes from the first of them reads at most
-  // to digits + 48 (one digit), hence the size, and the zeros make what it reads defined.
   char digits[48] = {};
   const char* first = DigitsBackward(dec.significand, digits + 24);
   const int n = static_cast<int>(digits + 24 - first);

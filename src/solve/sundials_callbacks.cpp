@@ -74,6 +74,8 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   const double* abserr = cb.abserr;
   const double* relerr = cb.relerr;
   const double scale = cb.tolerance_scale;
+  auto bound_of = [&](size_t k) { return scale * (abserr[k] + relerr[k] * std::fabs(yd[k])); };
+  auto usable = [](double bound) { return bound > 0 && std::isfinite(bound); };
   bool ok = true;
   size_t i = 0;
 #if defined(__SSE2__)
@@ -93,15 +95,13 @@ int EwtCallback(N_Vector y, N_Vector ewt, void* user_data) {
   ok = _mm_movemask_pd(good) == 3;
 #endif
   for (; i < cb.n; ++i) {
-    const double bound = scale * (abserr[i] + relerr[i] * std::fabs(yd[i]));
-    ok = ok && bound > 0 && std::isfinite(bound);
+    const double bound = bound_of(i);
+    ok = ok && usable(bound);
     wd[i] = 1.0 / bound;
   }
   if (ok) return 0;
-  for (i = 0; i < cb.n; ++i) {  // the first state without a bound, for the message
-    const double bound = scale * (abserr[i] + relerr[i] * std::fabs(yd[i]));
-    if (!(bound > 0 && std::isfinite(bound))) break;
-  }
+  i = 0;  // the first state without a bound, for the message
+  while (i < cb.n && usable(bound_of(i))) ++i;
   cb.bound_state = static_cast<int>(i);
   cb.fail_value = i < cb.n ? yd[i] : 0.0;
   Fail(cb, std::nan(""), "the error bound ABSERR + RELERR*|Y| of a state is zero or not finite");
