@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/finite.hpp"
 #include "driver/fortran_caller.hpp"
 #include "eval/program.hpp"
 #include "solve/solver.hpp"
@@ -25,6 +26,10 @@ class ModelSystem final : public solve::OdeSystem {
     if (rt_ != nullptr) rt_->ResetSwitches(p_.switches.size());
     for (const eval::Switch& sw : p_.switches)
       has_modint_ = has_modint_ || sw.op == eval::Opcode::kModint;
+    const std::vector<int32_t>& r = p_.rate_slots;
+    rates_contiguous_ = true;
+    for (size_t i = 1; i < r.size(); ++i)
+      rates_contiguous_ = rates_contiguous_ && r[i] == r[0] + static_cast<int32_t>(i);
   }
 
   size_t size() const override { return p_.state_slots.size(); }
@@ -65,18 +70,17 @@ class ModelSystem final : public solve::OdeSystem {
   bool Derivatives(double t, const double* y, double* ydot) override {
     Trial(t, y);
     const size_t n = p_.rate_slots.size();
-    double sum = 0;
-    for (size_t i = 0; i < n; ++i) {
-      ydot[i] = slots_[p_.rate_slots[i]];
-      sum += ydot[i] * 0.0;  // NaN or Inf anywhere makes the sum NaN
-    }
+    // The compiler gives the rates consecutive slots: then a copy and the finite test
+    // in one pass, not a gather.
+    bool ok = rates_contiguous_ && n > 0 ? CopyAllFinite(slots_ + p_.rate_slots[0], ydot, n)
+                                         : Gather(ydot, n);
     // A subscript out of bounds or an implicit loop that failed: no value either. The
     // fault is the evaluation's, not the run's: the next one starts without it.
     if (rt_ != nullptr && rt_->fault.kind != eval::RuntimeFault::Kind::kNone) {
-      sum = NAN;
+      ok = false;
       rt_->fault = {};
     }
-    if (!std::isnan(sum)) return true;
+    if (ok) return true;
     // The latest failing point since the last accepted step: where the solver gave up,
     // if it does (a trial point it steps around is forgotten at the next step).
     failed_ = true;
@@ -220,6 +224,16 @@ class ModelSystem final : public solve::OdeSystem {
  private:
   /// An evaluation for the solver (a stage, an iteration, root finding): not a point of
   /// the solution, so an IMPULS under an adaptive method is 0 there.
+  /// ydot = the rates' slots; false when one is NaN or infinite.
+  bool Gather(double* ydot, size_t n) const {
+    double sum = 0;
+    for (size_t i = 0; i < n; ++i) {
+      ydot[i] = slots_[p_.rate_slots[i]];
+      sum += ydot[i] * 0.0;  // NaN or Inf anywhere makes the sum NaN
+    }
+    return !std::isnan(sum);
+  }
+
   void Trial(double t, const double* y) {
     if (rt_ != nullptr) rt_->trial = true;
     Evaluate(t, y);
@@ -278,6 +292,7 @@ class ModelSystem final : public solve::OdeSystem {
   std::vector<int> finish_dir_;
   bool locked_ = false;
   bool has_modint_ = false;
+  bool rates_contiguous_ = false;  ///< rate_slots[i] == rate_slots[0] + i
   double chatter_span_ = 0;
   std::vector<std::deque<double>> history_;
   std::vector<std::pair<size_t, double>> unlocked_;

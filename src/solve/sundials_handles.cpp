@@ -6,6 +6,7 @@
 #include <nvector/nvector_serial.h>
 
 #include <cmath>
+#include <utility>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -67,6 +68,95 @@ void UseWeightedMaxNorm(N_Vector v) { v->ops->nvwrmsnorm = WeightedMaxNorm; }
 
 namespace {
 
+// z = c_0 x_0 + c_1 x_1 + ... element by element: each element's sum formed in a register
+// and stored once, two elements at a time where SSE2 is there, where SUNDIALS' serial
+// version makes one pass over z per vector (a load and a store of z each time, and a
+// loop's set-up per vector). Each element gets SUNDIALS' operations in SUNDIALS' order
+// (`acc` starts as z_j, c_0 z_j or c_0 x_0j as its three cases do, then + c_i x_ij for
+// i = 1, 2, ...), so the result is the same to the bit. ERKStep's Dormand-Prince stages
+// and solution take 3 to 8 vectors; K known at compile time unrolls the inner sum.
+enum class Start { kZ, kScaledZ, kScaledX0 };
+
+template <Start S, size_t... I>
+void Combine(sunindextype n, const sunrealtype* c_in, const sunrealtype* const* x_in,
+             sunrealtype* z, std::index_sequence<I...>) {
+  // I = 1 .. K-1. Coefficients and pointers in locals, so that the stores to z do not
+  // make the compiler read them again at every element.
+  const sunrealtype c0 = c_in[0];
+  const sunrealtype* const x0 = x_in[0];
+  const sunrealtype c[] = {c_in[I]...};
+  const sunrealtype* const x[] = {x_in[I]...};
+  sunindextype j = 0;
+#if defined(__SSE2__)
+  const __m128d c0v = _mm_set1_pd(c0);
+  const __m128d cv[] = {_mm_set1_pd(c_in[I])...};
+  for (; j + 2 <= n; j += 2) {
+    __m128d acc = S == Start::kZ         ? _mm_loadu_pd(z + j)
+                  : S == Start::kScaledZ ? _mm_mul_pd(c0v, _mm_loadu_pd(z + j))
+                                         : _mm_mul_pd(c0v, _mm_loadu_pd(x0 + j));
+    ((acc = _mm_add_pd(acc, _mm_mul_pd(cv[I - 1], _mm_loadu_pd(x[I - 1] + j)))), ...);
+    _mm_storeu_pd(z + j, acc);
+  }
+#endif
+  for (; j < n; ++j) {
+    sunrealtype acc = S == Start::kZ ? z[j] : c0 * (S == Start::kScaledZ ? z[j] : x0[j]);
+    ((acc += c[I - 1] * x[I - 1][j]), ...);
+    z[j] = acc;
+  }
+}
+
+template <size_t K>
+void Combine(Start start, sunindextype n, const sunrealtype* c, const sunrealtype* const* x,
+             sunrealtype* z) {
+  using Rest = decltype(std::make_index_sequence<K - 1>{});
+  auto from_one = []<size_t... I>(std::index_sequence<I...>) {
+    return std::index_sequence<(I + 1)...>{};
+  };
+  using Seq = decltype(from_one(Rest{}));
+  if (start == Start::kZ) return Combine<Start::kZ>(n, c, x, z, Seq{});
+  if (start == Start::kScaledZ) return Combine<Start::kScaledZ>(n, c, x, z, Seq{});
+  Combine<Start::kScaledX0>(n, c, x, z, Seq{});
+}
+
+int LinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
+  constexpr int kMax = 8;
+  if (nvec < 3 || nvec > kMax) return N_VLinearCombination_Serial(nvec, c, X, z);
+  sunrealtype* zd = NV_DATA_S(z);
+  const sunrealtype* x[kMax];
+  for (int i = 0; i < nvec; ++i) {
+    x[i] = NV_DATA_S(X[i]);
+    // SUNDIALS' passes read z as updated by the earlier vectors: keep its order exactly.
+    if (i > 0 && x[i] == zd) return N_VLinearCombination_Serial(nvec, c, X, z);
+  }
+  const Start start = X[0] != z ? Start::kScaledX0 : c[0] == 1.0 ? Start::kZ : Start::kScaledZ;
+  const sunindextype n = NV_LENGTH_S(z);
+  switch (nvec) {
+    case 3:
+      Combine<3>(start, n, c, x, zd);
+      break;
+    case 4:
+      Combine<4>(start, n, c, x, zd);
+      break;
+    case 5:
+      Combine<5>(start, n, c, x, zd);
+      break;
+    case 6:
+      Combine<6>(start, n, c, x, zd);
+      break;
+    case 7:
+      Combine<7>(start, n, c, x, zd);
+      break;
+    default:
+      Combine<8>(start, n, c, x, zd);
+      break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+namespace {
+
 // The serial vector's fused operations (off by default): a linear combination of k
 // vectors is then one pass over the data instead of a scaling and k - 1 calls of
 // N_VLinearSum, each with its own pass and call overhead. Each element gets the same
@@ -76,6 +166,7 @@ Vector Prepared(N_Vector raw) {
   Vector v(raw);
   if (v) {
     N_VEnableFusedOps_Serial(v.get(), SUNTRUE);
+    v->ops->nvlinearcombination = LinearCombination;
     UseWeightedMaxNorm(v.get());
   }
   return v;
