@@ -973,6 +973,13 @@ Program Compiler::Run() {
   hoisting_ = model_.subprograms.empty();
   EmitSegment(prog_.dynamic, model_.dynamic);
   for (const auto& in : model_.integrators) {
+    // A rate that is a name is read from the name's own slot when DYNAMIC has run: a
+    // copy into a slot of its own would be the same double (nothing after the rates
+    // assigns a name), and on a chain of masses the copies were a fifth of DYNAMIC.
+    if (in.rate.kind == ExprKind::kSymbol) {
+      prog_.rate_slots.push_back(in.rate.symbol);
+      continue;
+    }
     int32_t rate = next_slot_++;
     rate_state_ = static_cast<int32_t>(prog_.rate_slots.size());
     prog_.rate_slots.push_back(rate);
