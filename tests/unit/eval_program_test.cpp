@@ -282,6 +282,38 @@ TEST(EvalProgram, StatesAndRates) {
   EXPECT_DOUBLE_EQ(s[p.rate_slots[0]], -18 + 0.5);
 }
 
+TEST(EvalProgram, ARateThatIsANameIsReadFromTheNamesSlot) {
+  ModelBuilder b;
+  b.Add("TIME", sema::SymbolKind::kSystem);
+  auto k = b.Add("K", sema::SymbolKind::kData);
+  auto x = b.Add("X", sema::SymbolKind::kState);
+  auto v = b.Add("V", sema::SymbolKind::kState);
+  auto a = b.Add("A", sema::SymbolKind::kComputed);
+  auto c = b.Add("C", sema::SymbolKind::kState);
+  // In deck order (as a NOSORT stretch would be): A = -K*X; A = A - V (the rate is the
+  // last value); X = INTGRL(0, V); V = INTGRL(0, A); C = INTGRL(0, K); and a rate that is
+  // an expression, X + 1, keeps a slot of its own.
+  b.Dynamic(a, Neg(Bin(Op::kMul, Sym(k), Sym(x))));
+  b.Dynamic(a, Bin(Op::kSub, Sym(a), Sym(v)));
+  b.m.integrators.push_back({x, Num(0), Sym(v), {}});
+  b.m.integrators.push_back({v, Num(0), Sym(a), {}});
+  b.m.integrators.push_back({c, Num(0), Sym(k), {}});
+  auto e = b.Add("E", sema::SymbolKind::kState);
+  b.m.integrators.push_back({e, Num(0), Bin(Op::kAdd, Sym(x), Num(1)), {}});
+  Program p = Compile(b.m);
+  ASSERT_EQ(p.rate_slots.size(), 4u);
+  EXPECT_EQ(p.rate_slots[0], v);
+  EXPECT_EQ(p.rate_slots[1], a);
+  EXPECT_EQ(p.rate_slots[2], k);
+  EXPECT_GT(p.rate_slots[3], e);  // a slot after the names
+  EXPECT_EQ(CountOps(p.dynamic, Opcode::kMov), 0u);
+  auto s = RunDynamic(b.m, p, {{k, 4}, {x, 0.5}, {v, 3}});
+  EXPECT_EQ(s[p.rate_slots[0]], 3);             // X' = V
+  EXPECT_EQ(s[p.rate_slots[1]], -4 * 0.5 - 3);  // V' = A as last assigned
+  EXPECT_EQ(s[p.rate_slots[2]], 4);             // C' = K
+  EXPECT_EQ(s[p.rate_slots[3]], 1.5);           // E' = X + 1
+}
+
 TEST(EvalProgram, FindsTheStatementThatWentBad) {
   ModelBuilder b;
   b.Add("TIME", sema::SymbolKind::kSystem);
