@@ -170,21 +170,27 @@ void Reader::Append(std::string_view part, uint32_t line, uint32_t first_col) {
   pending_.damaged = pending_.damaged || card_damaged_;
   if (!pending_.text.empty()) {  // the blank that joins the cards stands for the "..."
     pending_.text.push_back(' ');
-    pending_.raw.push_back(' ');
     pending_.locs.push_back(continuation_.valid() ? continuation_ : pending_.locs.back());
   }
-  pending_.raw.append(part);
   pending_.text.append(part);
   pending_.locs.AppendColumns({file_id_, line, first_col}, part.size());
 }
 
 void Reader::Flush() {
   if (pending_.text.empty()) return;
-  // Upper-case outside apostrophe strings.
-  bool quoted = false;
-  for (char& c : pending_.text) {
+  // Upper-case outside apostrophe strings; the original kept only if that changes it.
+  bool quoted = false, lower = false;
+  for (char c : pending_.text) {
     if (c == '\'') quoted = !quoted;
-    if (!quoted) c = UpperAscii(c);
+    lower = lower || (!quoted && c >= 'a' && c <= 'z');
+  }
+  if (lower) {
+    pending_.raw = pending_.text;
+    quoted = false;
+    for (char& c : pending_.text) {
+      if (c == '\'') quoted = !quoted;
+      if (!quoted) c = UpperAscii(c);
+    }
   }
   SourceLoc end = pending_.locs.back();
   end.column += 1;
@@ -232,12 +238,12 @@ void Reader::SplitAndEmit(LogicalStatement st) {
       if (w > 0 && k < body.size() && body[k] == '=') {
         std::string prefix = first + " ";
         piece.text = prefix;
-        piece.raw = prefix;
+        if (!st.raw.empty()) piece.raw = prefix;
         for (size_t j = 0; j < prefix.size(); ++j) piece.locs.push_back(st.locs[b]);
       }
     }
     piece.text.append(st.text, b, e - b);
-    piece.raw.append(st.raw, b, e - b);
+    if (!st.raw.empty()) piece.raw.append(st.raw, b, e - b);
     piece.locs.Append(st.locs, b, e);
     SourceLoc end = st.locs[e > 0 ? e - 1 : 0];
     end.column += 1;

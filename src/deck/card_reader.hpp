@@ -24,11 +24,15 @@ namespace csmp::deck {
 /// One statement as the parser sees it, with the deck position of every character.
 struct LogicalStatement {
   std::string text;  ///< upper-cased outside '...' strings, cards joined by one blank
-  std::string raw;   ///< same length as text, original case (TITLE and LABEL text)
+  /// Same length as text, original case (TITLE and LABEL text); empty when the cards
+  /// had no lower-case letter, so that text is the original (most decks: one copy
+  /// fewer per card). original() gives whichever holds it.
+  std::string raw;
   PositionMap locs;  ///< locs[i] is the position of text[i]; one extra entry for the end
   /// A card of this statement had invalid bytes (already reported): the parser
   /// then reports nothing more about it, so one cause gives one error.
   bool damaged = false;
+  const std::string& original() const { return raw.empty() ? text : raw; }
   SourceLoc loc() const { return locs.empty() ? SourceLoc{} : locs.front(); }
   SourceLoc At(size_t offset) const {
     if (locs.empty()) return {};

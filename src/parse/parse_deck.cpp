@@ -409,8 +409,8 @@ void CheckNumberRanges(const deck::LogicalStatement& st, DiagnosticSink& diag) {
       ++i;  // a blank or an operator: no call for each
     } else if (grammar::ScannedNumber n = grammar::ScanNumber(std::string_view(s).substr(i));
                n.length > 0) {
-      std::string text =
-          st.raw.size() == s.size() ? st.raw.substr(i, n.length) : s.substr(i, n.length);
+      std::string text = st.original().size() == s.size() ? st.original().substr(i, n.length)
+                                                          : s.substr(i, n.length);
       if (n.overflow)
         diag.Error(st.At(i), fmt::format("number out of range: {} is larger than the largest "
                                          "double, about 1.8E308",
@@ -450,7 +450,7 @@ std::optional<ast::Statement> ParseStatement(const deck::LogicalStatement& st,
   grammar::ParseState state;
   state.begin = st.text.begin();
   state.locs = &st.locs;
-  state.raw = st.raw.size() == st.text.size() ? &st.raw : nullptr;
+  state.raw = st.original().size() == st.text.size() ? &st.original() : nullptr;
 
   ast::Statement out;
   grammar::iterator_type first = st.text.begin();
@@ -463,7 +463,7 @@ std::optional<ast::Statement> ParseStatement(const deck::LogicalStatement& st,
     if (auto* f = boost::get<ast::FortranStatement>(&out.body.get())) {
       size_t begin = st.text.size() - std::min(f->text.size(), st.text.size());
       for (size_t i = begin; i <= st.text.size(); ++i) f->text_locs.push_back(st.At(i));
-      f->raw = st.raw.size() == st.text.size() ? st.raw.substr(begin) : f->text;
+      f->raw = st.original().size() == st.text.size() ? st.original().substr(begin) : f->text;
     }
     return out;
   }

@@ -143,7 +143,8 @@ TEST_F(CardReaderTest, ContinuationAcrossThreeCards) {
   const LogicalStatement& s = deck.statements[0];
   // Cards are joined by one blank, which takes the position of the "..." it stands for.
   EXPECT_EQ(s.text, "Y = A + B + C");
-  EXPECT_EQ(s.raw, "Y = A + B + C");
+  EXPECT_EQ(s.original(), "Y = A + B + C");
+  EXPECT_TRUE(s.raw.empty());  // no lower case: text is the original
   std::vector<SourceLoc> want = {
       Loc(1, 7),  Loc(1, 8),  Loc(1, 9),  Loc(1, 10),
       Loc(1, 11), Loc(1, 12), Loc(1, 13), Loc(1, 15),  // joining blank: card 1's "..."
@@ -169,7 +170,7 @@ TEST_F(CardReaderTest, UpperCasesOutsideApostropheStrings) {
   CardDeck deck = Read("  theta = intgrl(th0, 'Abc'//x) + y\n");
   ASSERT_EQ(deck.statements.size(), 1u);
   EXPECT_EQ(deck.statements[0].text, "THETA = INTGRL(TH0, 'Abc'//X) + Y");
-  EXPECT_EQ(deck.statements[0].raw, "theta = intgrl(th0, 'Abc'//x) + y");
+  EXPECT_EQ(deck.statements[0].original(), "theta = intgrl(th0, 'Abc'//x) + y");
   EXPECT_EQ(deck.statements[0].text.size(), deck.statements[0].raw.size());
 }
 
@@ -177,7 +178,7 @@ TEST_F(CardReaderTest, RawTextKeepsCaseAcrossContinuation) {
   CardDeck deck = Read("label Run One ...\n  of Two\n");
   ASSERT_EQ(deck.statements.size(), 1u);
   EXPECT_EQ(deck.statements[0].text, "LABEL RUN ONE OF TWO");
-  EXPECT_EQ(deck.statements[0].raw, "label Run One of Two");
+  EXPECT_EQ(deck.statements[0].original(), "label Run One of Two");
 }
 
 TEST_F(CardReaderTest, SemicolonSplitsStatements) {
@@ -207,7 +208,7 @@ TEST_F(CardReaderTest, ListKeywordIsRepeatedAfterSemicolon) {
   EXPECT_EQ(deck.statements[0].text, "TIMER FINTIM=1.");
   const LogicalStatement& s = deck.statements[1];
   EXPECT_EQ(s.text, "TIMER PRDEL=.1");
-  EXPECT_EQ(s.raw, "TIMER PRDEL=.1");
+  EXPECT_EQ(s.original(), "TIMER PRDEL=.1");
   ASSERT_EQ(s.locs.size(), s.text.size() + 1);
   // The inserted keyword and its blank point at the item they were added for.
   for (size_t i = 0; i < 6; ++i) EXPECT_EQ(s.locs[i], Loc(1, 18)) << i;
@@ -220,7 +221,7 @@ TEST_F(CardReaderTest, ListKeywordIsRepeatedAfterSemicolon) {
 TEST_F(CardReaderTest, ListKeywordIsNotRepeatedBeforeAnotherKeyword) {
   CardDeck deck = Read("param a=1, b=2; PARAM c=3; incon x0=0.\n");
   EXPECT_EQ(Texts(deck), (std::vector<std::string>{"PARAM A=1, B=2", "PARAM C=3", "INCON X0=0."}));
-  EXPECT_EQ(deck.statements[2].raw, "incon x0=0.");
+  EXPECT_EQ(deck.statements[2].original(), "incon x0=0.");
 }
 
 TEST_F(CardReaderTest, OtherStatementsAreNotGivenAKeyword) {
@@ -232,7 +233,7 @@ TEST_F(CardReaderTest, TitleAndLabelAreNotSplit) {
   CardDeck deck = Read("title Run 1; k=2\nLABEL a;b\n");
   ASSERT_EQ(deck.statements.size(), 2u);
   EXPECT_EQ(deck.statements[0].text, "TITLE RUN 1; K=2");
-  EXPECT_EQ(deck.statements[0].raw, "title Run 1; k=2");
+  EXPECT_EQ(deck.statements[0].original(), "title Run 1; k=2");
   EXPECT_EQ(deck.statements[1].text, "LABEL A;B");
 }
 
