@@ -312,7 +312,7 @@ constexpr double kDefaultRelErr = 1e-4, kDefaultAbsErr = 1e-3;
 
 // The RELERR or ABSERR a state runs with: the command line's, else the deck's, else
 // the default.
-double StateBound(const std::optional<double>& option, const std::map<sema::SymbolId, double>& deck,
+double StateBound(const std::optional<double>& option, const FlatMap<sema::SymbolId, double>& deck,
                   sema::SymbolId state, double fallback) {
   auto it = deck.find(state);
   return option.value_or(it != deck.end() ? it->second : fallback);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "base/flat_map.hpp"
 #include "base/source.hpp"
 #include "fortran/format.hpp"
 
@@ -265,10 +266,10 @@ struct RunSpec {
   std::vector<std::pair<SymbolId, double>> varied;
   Timer timer;
   Method method = Method::kRks;
-  std::map<SymbolId, double> relerr;  ///< per integrator state
-  std::map<SymbolId, double> abserr;
+  FlatMap<SymbolId, double> relerr;  ///< per integrator state (normalized)
+  FlatMap<SymbolId, double> abserr;
   /// The RELERR or ABSERR item that last set a state's bound (for errors about the pair).
-  std::map<SymbolId, SourceLoc> bound_locs;
+  FlatMap<SymbolId, SourceLoc> bound_locs;
   std::vector<SymbolId> print;  ///< PRINT list, in order (TIME not included)
   std::string title;            ///< TITLE in force
   SourceLoc end_loc;            ///< the END (or CONTINUE) card that starts this run

@@ -27,8 +27,8 @@ struct RunState {
   std::vector<std::pair<SymbolId, double>> data;  ///< in the order first given
   Timer timer;
   Method method = Method::kRks;
-  std::map<SymbolId, double> relerr, abserr;
-  std::map<SymbolId, SourceLoc> bound_locs;  ///< the item that last set a state's bound
+  FlatMap<SymbolId, double> relerr, abserr;
+  FlatMap<SymbolId, SourceLoc> bound_locs;  ///< the item that last set a state's bound
   std::vector<SymbolId> print;
   std::string title;
   std::vector<TableData> tables;  ///< indexed like Model::tables
@@ -96,6 +96,10 @@ class RunBuilder {
       Card(*st);
     }
     output_cards_.EndBlock();
+    // The runs read the bounds sorted (RunSpec's are always normalized).
+    state_.relerr.Normalize();
+    state_.abserr.Normalize();
+    state_.bound_locs.Normalize();
     SourceLoc end = block.end.value_or(SourceLoc{});
     CheckTables();
     // A TIMER card whose FINTIM was refused has its error: "not set" would repeat it.
@@ -525,7 +529,7 @@ class RunBuilder {
     it->second = loc;
   }
 
-  void ErrorItem(Keyword k, std::map<SymbolId, double>& into, const ast::DataItem& item,
+  void ErrorItem(Keyword k, FlatMap<SymbolId, double>& into, const ast::DataItem& item,
                  const std::vector<double>& values, SourceLoc loc) {
     std::vector<SymbolId>& ids = ids_;  // one buffer for every item, as values_
     ErrorTargets(k, item, loc, ids);
@@ -536,8 +540,8 @@ class RunBuilder {
       return;
     }
     for (SymbolId id : ids) {
-      into[id] = values.front();
-      state_.bound_locs[id] = loc;
+      into.Set(id, values.front());
+      state_.bound_locs.Set(id, loc);
     }
   }
 
