@@ -33,13 +33,16 @@ std::string Upper(std::string_view s) {
 /// ASCII upper case, as std::toupper in the "C" locale, without the call.
 char UpperAscii(char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; }
 
-/// True if the first word of s is `word` (upper case), in any case: no string is made.
+/// True if the first word of s is `word` (upper case), in any case: no string is made,
+/// and the scan stops at the first character that differs (it runs several times a card).
 bool FirstWordIs(std::string_view s, std::string_view word) {
-  std::string_view w = FirstWord(s);
-  if (w.size() != word.size()) return false;
-  for (size_t i = 0; i < w.size(); ++i)
-    if (UpperAscii(w[i]) != word[i]) return false;
-  return true;
+  size_t i = 0;
+  while (i < s.size() && s[i] == ' ') ++i;
+  if (s.size() - i < word.size()) return false;
+  for (size_t k = 0; k < word.size(); ++k)
+    if (UpperAscii(s[i + k]) != word[k]) return false;
+  const size_t end = i + word.size();
+  return end == s.size() || !std::isalnum(static_cast<unsigned char>(s[end]));
 }
 
 // Keywords whose statements are lists of NAME=value items: after ';' an item

@@ -367,6 +367,9 @@ void SortSegments(Context& ctx) {
   ctx.model.initial = SegmentOrder(ctx, Segment::kInitial);
   ctx.model.dynamic = SegmentOrder(ctx, Segment::kDynamic);
   ctx.model.terminal = SegmentOrder(ctx, Segment::kTerminal);
+  size_t integrators = 0;
+  for (const PendingEquation& eq : ctx.equations) integrators += !eq.dropped && eq.integrator;
+  ctx.model.integrators.reserve(ctx.model.integrators.size() + integrators);
   for (PendingEquation& eq : ctx.equations) {
     if (eq.dropped) continue;
     if (eq.integrator)
