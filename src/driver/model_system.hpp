@@ -67,6 +67,7 @@ class ModelSystem final : public solve::OdeSystem {
     slots[p.interval_end_slot] = rt.interval_end = std::numeric_limits<double>::infinity();
   }
 
+  bool TestsItsRates() const override { return true; }
   bool Derivatives(double t, const double* y, double* ydot) override {
     Trial(t, y);
     const size_t n = p_.rate_slots.size();
@@ -224,14 +225,21 @@ class ModelSystem final : public solve::OdeSystem {
  private:
   /// An evaluation for the solver (a stage, an iteration, root finding): not a point of
   /// the solution, so an IMPULS under an adaptive method is 0 there.
-  /// ydot = the rates' slots; false when one is NaN or infinite.
+  /// ydot = the rates' slots; false when one is NaN or infinite (x * 0 is NaN then; two
+  /// sums, so that each waits on the other's addition less).
   bool Gather(double* ydot, size_t n) const {
-    double sum = 0;
-    for (size_t i = 0; i < n; ++i) {
-      ydot[i] = slots_[p_.rate_slots[i]];
-      sum += ydot[i] * 0.0;  // NaN or Inf anywhere makes the sum NaN
+    const int32_t* from = p_.rate_slots.data();
+    double s0 = 0, s1 = 0;
+    size_t i = 0;
+    for (; i + 2 <= n; i += 2) {
+      const double a = slots_[from[i]], b = slots_[from[i + 1]];
+      ydot[i] = a;
+      ydot[i + 1] = b;
+      s0 += a * 0.0;
+      s1 += b * 0.0;
     }
-    return !std::isnan(sum);
+    if (i < n) s0 += (ydot[i] = slots_[from[i]]) * 0.0;
+    return !std::isnan(s0 + s1);
   }
 
   void Trial(double t, const double* y) {

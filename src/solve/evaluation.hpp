@@ -24,7 +24,7 @@ inline const char* EvaluateDerivatives(OdeSystem& system, double t, const double
                                        size_t n) {
   if (!AllFinite(y, n)) return "a state variable is NaN or infinite";
   if (!system.Derivatives(t, y, ydot)) return "the model's derivatives could not be evaluated";
-  if (!AllFinite(ydot, n)) return "a derivative is NaN or infinite";
+  if (!system.TestsItsRates() && !AllFinite(ydot, n)) return "a derivative is NaN or infinite";
   return nullptr;
 }
 

@@ -35,6 +35,9 @@ class OdeSystem {
   /// dy/dt at (t, y). Returns false when the evaluation produced NaN/Inf or
   /// failed otherwise; the solver then stops with kFailed at that time.
   virtual bool Derivatives(double t, const double* y, double* ydot) = 0;
+  /// True when Derivatives itself returns false for a NaN or infinite rate, so that the
+  /// solver need not test the rates again.
+  virtual bool TestsItsRates() const { return false; }
   /// The interval [t_lo, t_hi] being integrated, between two breakpoints. The
   /// model evaluates a switch at a breakpoint as the limit from inside the interval.
   virtual void SetInterval(double t_lo, double t_hi) = 0;
