@@ -1067,14 +1067,14 @@ void RunJumps(const Block& block, double* s, Runtime* rt, Arrive arrive, Before 
 // With GCC and Clang the loop is threaded: each handler ends in a jump through a table
 // of labels (labels as values, a GNU extension), which saves the switch's range test,
 // the jump back to the loop's head and the recomputation of the instruction's address:
-// 14 machine instructions an arithmetic opcode instead of 19 (GCC 12 -O2; it merges the
+// 13 machine instructions an arithmetic opcode instead of 19 (GCC 12 -O2; it merges the
 // handlers' dispatch into one block). The project builds with GCC and Clang only (its
 // warning flags are theirs), so there is no second, switch-based copy of the loop.
 #if !defined(__GNUC__)
 #error "the evaluation loop needs labels as values (GCC or Clang)"
 #endif
 
-// The handler of each opcode in ExecuteWith's table: 0 is Run, the rest the arithmetic.
+// The handler of each opcode in ExecuteWith's label table: 0 is Run, the rest the arithmetic.
 constexpr uint8_t ThreadedHandler(Opcode op) {
   switch (op) {
     case Opcode::kMov:
@@ -1094,17 +1094,6 @@ constexpr uint8_t ThreadedHandler(Opcode op) {
   }
 }
 
-constexpr size_t kOpcodeCount = 0
-#define CSMP_OP(name, operands) +1
-#include "eval/ops.def"
-    ;
-
-inline constexpr auto kThreadedHandler = [] {
-  std::array<uint8_t, 256> t{};
-  for (size_t i = 0; i < kOpcodeCount; ++i) t[i] = ThreadedHandler(static_cast<Opcode>(i));
-  return t;
-}();
-
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"
 template <class A>
@@ -1112,12 +1101,23 @@ void ExecuteWith(const Block& block, double* slots, Runtime* rt) {
   if (!block.jump_units.empty()) return RunJumps<A>(block, slots, rt, [](size_t) { return true; });
   const size_t n = block.code.size();
   if (n == 0) return;
-  static void* const kGo[] = {&&run, &&mov, &&add, &&sub, &&mul, &&div, &&neg};
+  // The handler of every opcode, in opcode order: one load a dispatch.
+  static void* const kGo[] = {
+#define CSMP_OP(name, operands)                    \
+  (ThreadedHandler(Opcode::k##name) == 1   ? &&mov \
+   : ThreadedHandler(Opcode::k##name) == 2 ? &&add \
+   : ThreadedHandler(Opcode::k##name) == 3 ? &&sub \
+   : ThreadedHandler(Opcode::k##name) == 4 ? &&mul \
+   : ThreadedHandler(Opcode::k##name) == 5 ? &&div \
+   : ThreadedHandler(Opcode::k##name) == 6 ? &&neg \
+                                           : &&run),
+#include "eval/ops.def"
+  };
   double* const s = slots;
   const Instr* const code = block.code.data();
   const Instr* const end = code + n;
   const Instr* in = code;
-#define CSMP_DISPATCH() goto* kGo[kThreadedHandler[static_cast<uint8_t>(in->op)]]
+#define CSMP_DISPATCH() goto* kGo[static_cast<uint8_t>(in->op)]
 #define CSMP_NEXT()        \
   if (++in == end) return; \
   CSMP_DISPATCH()
