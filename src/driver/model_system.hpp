@@ -71,8 +71,8 @@ class ModelSystem final : public solve::OdeSystem {
   bool Derivatives(double t, const double* y, double* ydot) override {
     Trial(t, y);
     const size_t n = p_.rate_slots.size();
-    // The compiler gives the rates consecutive slots: then a copy and the finite test
-    // in one pass, not a gather.
+    // Rates that are expressions get consecutive slots of their own: then a copy and the
+    // finite test in one pass; a rate that is a name is read from the name's slot.
     bool ok = rates_contiguous_ && n > 0 ? CopyAllFinite(slots_ + p_.rate_slots[0], ydot, n)
                                          : Gather(ydot, n);
     // A subscript out of bounds or an implicit loop that failed: no value either. The
@@ -223,8 +223,6 @@ class ModelSystem final : public solve::OdeSystem {
   }
 
  private:
-  /// An evaluation for the solver (a stage, an iteration, root finding): not a point of
-  /// the solution, so an IMPULS under an adaptive method is 0 there.
   /// ydot = the rates' slots; false when one is NaN or infinite (x * 0 is NaN then; two
   /// sums, so that each waits on the other's addition less).
   bool Gather(double* ydot, size_t n) const {
@@ -242,6 +240,8 @@ class ModelSystem final : public solve::OdeSystem {
     return !std::isnan(s0 + s1);
   }
 
+  /// An evaluation for the solver (a stage, an iteration, root finding): not a point of
+  /// the solution, so an IMPULS under an adaptive method is 0 there.
   void Trial(double t, const double* y) {
     if (rt_ != nullptr) rt_->trial = true;
     Evaluate(t, y);

@@ -153,10 +153,6 @@ int LinearCombination(int nvec, sunrealtype* c, N_Vector* X, N_Vector z) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
-
 // The serial vector's fused operations (off by default): a linear combination of k
 // vectors is then one pass over the data instead of a scaling and k - 1 calls of
 // N_VLinearSum, each with its own pass and call overhead. Each element gets the same
