@@ -131,6 +131,10 @@ class RunExecutor {
     double time = 0;
   };
   std::optional<Carry> carry_;
+  /// The card echo of the last run's cards (Header), and where they are.
+  out::SharedLines cards_;
+  std::vector<SourceLoc> cards_locs_;
+  bool cards_made_ = false;
   /// A continued run's start: checks that it can continue, returns its start time.
   std::optional<double> ContinueFrom(const sema::RunSpec& run);
   bool RunInitial(const sema::RunSpec& run);
@@ -290,11 +294,19 @@ out::RunInfo RunExecutor::Header(const sema::RunSpec& run, int run_count,
   // deck), so CSV columns and JSON keys agree across runs.
   for (sema::SymbolId id : varied_names_)
     info.varied.push_back({model_.symbols[id].name, slots_[id]});
-  for (SourceLoc loc : run.card_locs)
-    for (std::string& c : CardsAt(sources_, loc)) info.cards.push_back(std::move(c));
-  // The values the command line put in place of the deck's, after the cards they
-  // override, so that the echo shows what the run used.
-  for (const std::string& line : opt_.echo) info.cards.push_back(line);
+  // The runs of one block (a PARAM list's) have the same cards: made once, shared.
+  if (!cards_made_ || run.card_locs != cards_locs_) {
+    std::vector<std::string> cards;
+    for (SourceLoc loc : run.card_locs)
+      for (std::string& c : CardsAt(sources_, loc)) cards.push_back(std::move(c));
+    // The values the command line put in place of the deck's, after the cards they
+    // override, so that the echo shows what the run used.
+    for (const std::string& line : opt_.echo) cards.push_back(line);
+    cards_ = std::move(cards);
+    cards_locs_ = run.card_locs;
+    cards_made_ = true;
+  }
+  info.cards = cards_;
   for (sema::SymbolId id : columns) info.columns.push_back(model_.symbols[id].name);
   return info;
 }

@@ -55,7 +55,7 @@ Json RunHead(const RunInfo& run) {
       {"outdel", t.outdel}, {"delmax", t.delmax}, {"start_time", run.start_time}};
   head["data"] = PairsObject(run.data);
   head["varied"] = PairsObject(run.varied);
-  head["cards"] = run.cards;
+  head["cards"] = run.cards.get();
   Json columns = Json::array({run.names.time});
   for (const std::string& c : run.columns) columns.push_back(c);
   head["columns"] = std::move(columns);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -13,6 +14,30 @@
 #include <vector>
 
 namespace csmp::out {
+
+/// Lines of text shared by every run that echoes them: the runs of a PARAM list of a
+/// thousand values echo the same block of cards, and a copy is then a reference count,
+/// not a thousand strings per run.
+class SharedLines {
+ public:
+  SharedLines() = default;
+  SharedLines(std::vector<std::string> lines)  // NOLINT: implicit, as the vector it holds
+      : lines_(std::make_shared<const std::vector<std::string>>(std::move(lines))) {}
+  SharedLines(std::initializer_list<std::string> lines)
+      : SharedLines(std::vector<std::string>(lines)) {}
+  const std::vector<std::string>& get() const { return lines_ ? *lines_ : None(); }
+  std::vector<std::string>::const_iterator begin() const { return get().begin(); }
+  std::vector<std::string>::const_iterator end() const { return get().end(); }
+  size_t size() const { return get().size(); }
+  bool empty() const { return get().empty(); }
+
+ private:
+  static const std::vector<std::string>& None() {
+    static const std::vector<std::string> none;
+    return none;
+  }
+  std::shared_ptr<const std::vector<std::string>> lines_;
+};
 
 struct TimerValues {
   double delt = 0, delmin = 0, fintim = 0, prdel = 0, outdel = 0, delmax = 0;
@@ -70,7 +95,7 @@ struct RunInfo {
   /// What makes this run differ (multi-valued PARAM, changed data after END).
   std::vector<std::pair<std::string, double>> varied;
   /// The run's data and control cards, echoed in the table header as CSMP did.
-  std::vector<std::string> cards;
+  SharedLines cards;
   std::vector<std::string> columns;  ///< PRINT variables, TIME not included
   /// The variables passed to OutRow at every OUTDEL (plots and RANGE), in order.
   std::vector<std::string> sampled;
