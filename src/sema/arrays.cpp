@@ -16,11 +16,22 @@ namespace {
 /// A larger array is surely a mistake (and would only exhaust memory).
 constexpr long kMaxArraySize = 100000;
 
+/// An integer literal used as a subscript, a size or a range's end: exact below 2^53;
+/// beyond it, where a double no longer holds every integer and a long may not hold the
+/// value at all (converting it would be undefined), the nearest of +-2^53, which every
+/// bounds check refuses.
+long IndexValue(double v) {
+  constexpr double kExact = 9007199254740992.0;  // 2^53
+  if (!(v > -kExact)) return -static_cast<long>(kExact);
+  if (v > kExact) return static_cast<long>(kExact);
+  return static_cast<long>(v);
+}
+
 std::optional<long> OperandConstant(const ast::Operand& o) {
   const auto& v = o.get();
   if (const auto* n = boost::get<ast::Number>(&v)) {
     if (!n->integer) return std::nullopt;
-    return static_cast<long>(n->value);
+    return IndexValue(n->value);
   }
   if (const auto* u = boost::get<ast::x3::forward_ast<ast::Unary>>(&v)) {
     std::optional<long> x = OperandConstant(u->get().operand);
@@ -41,7 +52,7 @@ std::optional<std::pair<long, long>> Range(const ast::Expression& e) {
   const auto* a = boost::get<ast::Number>(&e.first.get());
   const auto* b = boost::get<ast::Number>(&e.rest[0].operand.get());
   if (a == nullptr || b == nullptr || !a->integer || !b->integer) return std::nullopt;
-  return std::make_pair(static_cast<long>(a->value), static_cast<long>(b->value));
+  return std::make_pair(IndexValue(a->value), IndexValue(b->value));
 }
 
 class ArrayDeclarer {

@@ -1513,6 +1513,11 @@ E.update({
                                 [(5, 8, "the bounds of 'X' are given here")])],
 })
 EXIT.update({'error_bound_zero_at_start': 1})
+E.update({
+  'subscript_range_huge': [(7, 12, 'error',
+                            "subscript 9007199254740992 is outside the bounds of 'A', 1 to 5",
+                            [(3, 9, "'A' is declared here")])],
+})
 # -- end of diagnostics --
 
 
