@@ -23,26 +23,4 @@ inline bool AllFinite(const double* v, size_t n) {
   return !std::isnan(s0 + s1 + s2 + s3);
 }
 
-/// AllFinite(from, n) while copying from[0..n) to to[0..n) (not overlapping), in one pass.
-inline bool CopyAllFinite(const double* from, double* to, size_t n) {
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const double a = from[i], b = from[i + 1], c = from[i + 2], d = from[i + 3];
-    to[i] = a;
-    to[i + 1] = b;
-    to[i + 2] = c;
-    to[i + 3] = d;
-    s0 += a * 0.0;
-    s1 += b * 0.0;
-    s2 += c * 0.0;
-    s3 += d * 0.0;
-  }
-  for (; i < n; ++i) {
-    to[i] = from[i];
-    s0 += from[i] * 0.0;
-  }
-  return !std::isnan(s0 + s1 + s2 + s3);
-}
-
 }  // namespace csmp

@@ -12,7 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "base/finite.hpp"
 #include "driver/fortran_caller.hpp"
 #include "eval/program.hpp"
 #include "solve/solver.hpp"
@@ -26,10 +25,6 @@ class ModelSystem final : public solve::OdeSystem {
     if (rt_ != nullptr) rt_->ResetSwitches(p_.switches.size());
     for (const eval::Switch& sw : p_.switches)
       has_modint_ = has_modint_ || sw.op == eval::Opcode::kModint;
-    const std::vector<int32_t>& r = p_.rate_slots;
-    rates_contiguous_ = true;
-    for (size_t i = 1; i < r.size(); ++i)
-      rates_contiguous_ = rates_contiguous_ && r[i] == r[0] + static_cast<int32_t>(i);
   }
 
   size_t size() const override { return p_.state_slots.size(); }
@@ -71,10 +66,8 @@ class ModelSystem final : public solve::OdeSystem {
   bool Derivatives(double t, const double* y, double* ydot) override {
     Trial(t, y);
     const size_t n = p_.rate_slots.size();
-    // Rates that are expressions get consecutive slots of their own: then a copy and the
-    // finite test in one pass; a rate that is a name is read from the name's slot.
-    bool ok = rates_contiguous_ && n > 0 ? CopyAllFinite(slots_ + p_.rate_slots[0], ydot, n)
-                                         : Gather(ydot, n);
+    // A rate is read from its own slot, or from the name's when it is a name.
+    bool ok = Gather(ydot, n);
     // A subscript out of bounds or an implicit loop that failed: no value either. The
     // fault is the evaluation's, not the run's: the next one starts without it.
     if (rt_ != nullptr && rt_->fault.kind != eval::RuntimeFault::Kind::kNone) {
@@ -300,7 +293,6 @@ class ModelSystem final : public solve::OdeSystem {
   std::vector<int> finish_dir_;
   bool locked_ = false;
   bool has_modint_ = false;
-  bool rates_contiguous_ = false;  ///< rate_slots[i] == rate_slots[0] + i
   double chatter_span_ = 0;
   std::vector<std::deque<double>> history_;
   std::vector<std::pair<size_t, double>> unlocked_;
