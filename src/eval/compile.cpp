@@ -1058,6 +1058,9 @@ Program Compiler::Run() {
   for (auto [slot, v] : constant_values_) prog_.initial_slots[const_base + (-slot - 2)] = v;
   prog_.initial_slots[prog_.interval_end_slot] = std::numeric_limits<double>::infinity();
   for (auto [slot, v] : preset_slots_) prog_.initial_slots[static_cast<size_t>(slot)] = v;
+  for (Block* b : {&prog_.initial, &prog_.ics, &prog_.breakpoints, &prog_.dynamic, &prog_.terminal,
+                   &prog_.finish})
+    Fuse(*b);
   return std::move(prog_);
 }
 

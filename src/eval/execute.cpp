@@ -34,6 +34,60 @@ void NativeStep(const void* block, size_t pc, double* slots, void* rt) {
   Run<IeeeArith>(*static_cast<const Block*>(block), pc, slots, static_cast<Runtime*>(rt));
 }
 
+// The fused stream (eval/fuse.cpp): a pair stores its first result before it reads
+// the second's operands, which may be that result.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+void ExecuteFused(const Block& block, double* s, Runtime* rt) {
+  static void* const kGo[] = {
+#define CSMP_FUSED(name) &&f_##name,
+#include "eval/fused.def"
+  };
+  const FusedInstr* in = block.fused.data();
+#define CSMP_NEXT() \
+  ++in;             \
+  goto* kGo[static_cast<uint8_t>(in->op)]
+  goto* kGo[static_cast<uint8_t>(in->op)];
+f_Mov:
+  s[in->d] = s[in->a];
+  CSMP_NEXT();
+f_Neg:
+  s[in->d] = -s[in->a];
+  CSMP_NEXT();
+#define CSMP_BINARY(name)                                    \
+  f_##name : s[in->d] = IeeeArith::name(s[in->a], s[in->b]); \
+  CSMP_NEXT();
+  CSMP_BINARY(Add)
+  CSMP_BINARY(Sub)
+  CSMP_BINARY(Mul)
+  CSMP_BINARY(Div)
+#undef CSMP_BINARY
+#define CSMP_FUNCTION(name, f)       \
+  f_##name : s[in->d] = f(s[in->a]); \
+  CSMP_NEXT();
+  CSMP_FUNCTION(Sin, std::sin)
+  CSMP_FUNCTION(Cos, std::cos)
+  CSMP_FUNCTION(Exp, std::exp)
+  CSMP_FUNCTION(Log, std::log)
+  CSMP_FUNCTION(Sqrt, std::sqrt)
+#undef CSMP_FUNCTION
+#define CSMP_PAIR(first, second)                                       \
+  f_##first##second : s[in->d] = IeeeArith::first(s[in->a], s[in->b]); \
+  s[in->d2] = IeeeArith::second(s[in->c], s[in->e]);                   \
+  CSMP_NEXT();
+#define CSMP_FUSED_PAIR(first, second) CSMP_PAIR(first, second)
+#define CSMP_FUSED(name)
+#include "eval/fused.def"
+#undef CSMP_PAIR
+f_Run:
+  Run<IeeeArith>(block, static_cast<size_t>(in->a), s, rt);
+  CSMP_NEXT();
+f_End:
+  return;
+#undef CSMP_NEXT
+}
+#pragma GCC diagnostic pop
+
 }  // namespace
 
 void Execute(const Block& block, double* slots, Runtime* rt) {
@@ -42,6 +96,7 @@ void Execute(const Block& block, double* slots, Runtime* rt) {
   if (rt != nullptr && rt->s360) [[unlikely]]
     return ExecuteS360(block, slots, rt);
   if (block.native != nullptr) return block.native(slots, &block, rt, NativeStep);
+  if (!block.fused.empty()) return ExecuteFused(block, slots, rt);
   ExecuteWith<IeeeArith>(block, slots, rt);
 }
 

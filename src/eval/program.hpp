@@ -35,6 +35,19 @@ struct Instr {
   int32_t m = -1;
 };
 
+/// An instruction of a block's fused stream (eval/fused.def): one dispatch for what is
+/// one or two instructions of `Block::code`.
+enum class FusedOp : uint8_t {
+#define CSMP_FUSED(name) k##name,
+#include "eval/fused.def"
+};
+
+struct FusedInstr {
+  FusedOp op = FusedOp::kEnd;
+  int32_t d = 0, a = 0, b = 0;   ///< the first instruction's slots (Run: a is its pc in `code`)
+  int32_t d2 = 0, c = 0, e = 0;  ///< a pair's second instruction: s[d2] = s[c] OP s[e]
+};
+
 /// Where a statement's code ends inside a block, for locating a bad value.
 struct StatementMark {
   size_t end;    ///< one past its last instruction
@@ -98,6 +111,11 @@ struct Block {
   /// When set, Execute runs this instead of `code` (IEEE arithmetic only; everything else,
   /// locating a bad value and the tangents, still interprets `code`).
   NativeFn native = nullptr;
+  /// When not empty, Execute runs this instead of `code` under IEEE arithmetic: the same
+  /// operations in the same order over the same slots, consecutive arithmetic
+  /// instructions paired (Fuse; Compile makes it for every block it can). Everything
+  /// else (S/360 arithmetic, locating a bad value, the tangents, the disassembly) reads `code`.
+  std::vector<FusedInstr> fused;
   std::vector<StatementMark> marks;
   std::vector<UserCall> calls;       ///< operands of kCallUser
   std::vector<JumpUnit> jump_units;  ///< procedural blocks; empty: straight-line code
@@ -307,6 +325,11 @@ void ExecuteTangent(const Block& block, double* slots, Runtime* rt, double* dot,
 
 /// Compiles a checked model. Never fails: sema has rejected what cannot run.
 Program Compile(const sema::Model& model);
+
+/// Makes `block.fused` from `block.code`: empty for a block with jumps (procedural code,
+/// implicit loops), which runs `code` itself. Compile calls it for every block; a block
+/// built or changed by hand runs `code` until it is called.
+void Fuse(Block& block);
 
 /// Points every user-subprogram call of the program at `caller`.
 void BindExternal(Program& program, ExternalCaller* caller);
