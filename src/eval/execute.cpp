@@ -75,10 +75,29 @@ f_Neg:
   f_##first##second : s[in->d] = IeeeArith::first(s[in->a], s[in->b]); \
   s[in->d2] = IeeeArith::second(s[in->c], s[in->e]);                   \
   CSMP_NEXT();
+#define CSMP_CHAIN(first, second, name, result)            \
+  f_##first##second##name : {                              \
+    const double t = IeeeArith::first(s[in->a], s[in->b]); \
+    s[in->d] = t;                                          \
+    s[in->d2] = result;                                    \
+    CSMP_NEXT();                                           \
+  }                                                        \
+  f_##first##second##name##Dead : {                        \
+    const double t = IeeeArith::first(s[in->a], s[in->b]); \
+    s[in->d2] = result;                                    \
+    CSMP_NEXT();                                           \
+  }
 #define CSMP_FUSED_PAIR(first, second) CSMP_PAIR(first, second)
+#define CSMP_FUSED_CHAIN(first, second, side) \
+  CSMP_CHAIN(first, second, side, CSMP_SIDE_##side(second))
+#define CSMP_SIDE_L(second) IeeeArith::second(t, s[in->e])
+#define CSMP_SIDE_R(second) IeeeArith::second(s[in->e], t)
 #define CSMP_FUSED(name)
 #include "eval/fused.def"
 #undef CSMP_PAIR
+#undef CSMP_CHAIN
+#undef CSMP_SIDE_L
+#undef CSMP_SIDE_R
 f_Run:
   Run<IeeeArith>(block, static_cast<size_t>(in->a), s, rt);
   CSMP_NEXT();

@@ -6,7 +6,11 @@
 // every 9 instructions), so one dispatch for two halves that part of its cost. Each fused
 // instruction does the operations it stands for, in their order, storing every result
 // where `code` stores it: the slots after a block are the same bits either way.
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "eval/program.hpp"
 
@@ -36,6 +40,11 @@ constexpr std::array<FusedOp, 16> kPairs = {
     FusedOp::kSubAdd, FusedOp::kSubSub, FusedOp::kSubMul, FusedOp::kSubDiv,
     FusedOp::kMulAdd, FusedOp::kMulSub, FusedOp::kMulMul, FusedOp::kMulDiv,
     FusedOp::kDivAdd, FusedOp::kDivSub, FusedOp::kDivMul, FusedOp::kDivDiv};
+// The chains follow, first-major, two each (stored, Dead) for AddL SubL SubR MulL DivL DivR.
+static_assert(static_cast<int>(FusedOp::kSubMulLDead) ==
+              static_cast<int>(FusedOp::kAddAddL) + 2 * (1 * 6 + 3) + 1);
+static_assert(static_cast<int>(FusedOp::kDivDivRDead) ==
+              static_cast<int>(FusedOp::kAddAddL) + 2 * (3 * 6 + 5) + 1);
 
 // The fused form of one instruction: its own op where the loop has one, else Run.
 // Functions of a switch's mode (m >= 0) are not here: they need the interpreter's step.
@@ -72,6 +81,75 @@ FusedInstr Single(const Instr& in, size_t pc) {
   return {op, in.dst, in.a, in.b};
 }
 
+// The instructions whose reads the fused stream knows: a (and b for binary ones).
+bool Binary(const Instr& in) { return ArithIndex(in) >= 0; }
+bool KnownReads(const Instr& in) {
+  const FusedOp op = Single(in, 0).op;
+  return op != FusedOp::kRun;
+}
+
+// The value instruction pc writes, read by pc + 1, is read by nothing after: what the
+// block does next with its slot is to write it (pc + 1 itself, or a later instruction of
+// known reads before any instruction whose reads are not known here). Such a value need
+// not be stored. One pass from the end: next_read/next_write say where a slot is next
+// read and written, next_unknown where the next instruction of unknown reads is.
+std::vector<uint8_t> DeadAfterNext(const std::vector<Instr>& code) {
+  constexpr size_t kNever = std::numeric_limits<size_t>::max();
+  int32_t top = 0;
+  for (const Instr& in : code)
+    if (KnownReads(in)) top = std::max({top, in.dst, in.a, Binary(in) ? in.b : 0});
+  std::vector<size_t> next_read(static_cast<size_t>(top) + 1, kNever);
+  std::vector<size_t> next_write(next_read.size(), kNever);
+  size_t next_unknown = kNever;
+  std::vector<uint8_t> dead(code.size(), 0);
+  for (size_t pc = code.size(); pc-- > 0;) {
+    const Instr& y = code[pc];
+    if (pc > 0 && KnownReads(code[pc - 1]) && KnownReads(y)) {
+      const auto d = static_cast<size_t>(code[pc - 1].dst);
+      const size_t w = next_write[d];
+      dead[pc - 1] = y.dst == code[pc - 1].dst || (w < next_read[d] && w < next_unknown);
+    }
+    if (!KnownReads(y)) {
+      next_unknown = pc;
+      continue;
+    }
+    next_write[static_cast<size_t>(y.dst)] = pc;
+    next_read[static_cast<size_t>(y.a)] = pc;
+    if (Binary(y)) next_read[static_cast<size_t>(y.b)] = pc;
+  }
+  return dead;
+}
+
+// x then y, both binary arithmetic, y reading x's result: the chain form.
+FusedInstr Chain(const Instr& x, const Instr& y, int first, bool dead) {
+  int second = 0;  // index into kChains' row: AddL, SubL, SubR, MulL, DivL, DivR
+  int32_t e = 0;
+  const bool left = y.a == x.dst;
+  switch (y.op) {
+    case Opcode::kAdd:
+      second = 0;
+      e = left ? y.b : y.a;
+      break;
+    case Opcode::kSub:
+      second = left ? 1 : 2;
+      e = left ? y.b : y.a;
+      break;
+    case Opcode::kMul:
+      second = 3;
+      e = left ? y.b : y.a;
+      break;
+    default:
+      second = left ? 4 : 5;
+      e = left ? y.b : y.a;
+      break;
+  }
+  // t OP t: the other operand is x's result too, read from its slot, so it is stored.
+  if (e == x.dst) dead = false;
+  const auto op = static_cast<FusedOp>(static_cast<int>(FusedOp::kAddAddL) +
+                                       2 * (first * 6 + second) + (dead ? 1 : 0));
+  return {op, x.dst, x.a, x.b, y.dst, 0, e};
+}
+
 }  // namespace
 
 void Fuse(Block& block) {
@@ -80,6 +158,7 @@ void Fuse(Block& block) {
   const std::vector<Instr>& code = block.code;
   for (const Instr& in : code)
     if (in.op == Opcode::kImplTest) return;  // an implicit loop jumps back
+  const std::vector<uint8_t> dead = DeadAfterNext(code);
   std::vector<FusedInstr> out;
   out.reserve(code.size() + 1);
   for (size_t pc = 0; pc < code.size();) {
@@ -88,8 +167,11 @@ void Fuse(Block& block) {
     if (first >= 0 && second >= 0) {
       const Instr& x = code[pc];
       const Instr& y = code[pc + 1];
-      out.push_back(
-          {kPairs[static_cast<size_t>(first * 4 + second)], x.dst, x.a, x.b, y.dst, y.a, y.b});
+      if (y.a == x.dst || y.b == x.dst)
+        out.push_back(Chain(x, y, first, dead[pc] != 0));
+      else
+        out.push_back(
+            {kPairs[static_cast<size_t>(first * 4 + second)], x.dst, x.a, x.b, y.dst, y.a, y.b});
       pc += 2;
       continue;
     }

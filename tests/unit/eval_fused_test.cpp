@@ -76,8 +76,15 @@ bool SameBits(double x, double y) {
 
 size_t Pairs(const Block& b) {
   size_t n = 0;
-  for (const FusedInstr& f : b.fused) n += f.op >= FusedOp::kAddAdd && f.op <= FusedOp::kDivDiv;
+  for (const FusedInstr& f : b.fused)
+    n += f.op >= FusedOp::kAddAdd && f.op <= FusedOp::kDivDivRDead;
   return n;
+}
+
+// A chain that does not store its first result (fused.def's Dead forms).
+bool Unstored(FusedOp op) {
+  const int k = static_cast<int>(op) - static_cast<int>(FusedOp::kAddAddL);
+  return op >= FusedOp::kAddAddL && op <= FusedOp::kDivDivRDead && k % 2 == 1;
 }
 
 TEST(EvalFused, PairsAgreeWithTheirInstructionsWorkedByHand) {
@@ -103,6 +110,40 @@ TEST(EvalFused, PairsAgreeWithTheirInstructionsWorkedByHand) {
   EXPECT_EQ(s[7], -3);
   EXPECT_EQ(s[8], 3);
   EXPECT_EQ(s[9], 5.0 / 3.0 + 5.0 / 3.0);
+}
+
+TEST(EvalFused, AChainStoresItsFirstResultUnlessTheBlockWritesItsSlotBeforeReadingIt) {
+  // s0 = 2, s1 = 3, s2 = 5, s3 = 7. Each case: s4 = s0 + s1 = 5; s5 = s4 * s2 = 25, then:
+  //   read:    s6 = s4 - s3 = -2, s4 = s0 * s0 = 4   (s4 read again: stored)
+  //   written: s4 = s3 + s3 = 14                      (written first: not stored)
+  //   barrier: s7 = ABS(s4) = 5, s4 = s3 + s3 = 14    (an instruction of unknown reads)
+  //   end:     nothing                                (read after the block, perhaps)
+  const std::vector<Instr> chain = {{Opcode::kAdd, 4, 0, 1}, {Opcode::kMul, 5, 4, 2}};
+  struct Case {
+    std::vector<Instr> then;
+    bool stored;
+    double s4, s6, s7;
+  };
+  const Case cases[] = {
+      {{{Opcode::kSub, 6, 4, 3}, {Opcode::kMul, 4, 0, 0}}, true, 4, -2, 0},
+      {{{Opcode::kAdd, 4, 3, 3}}, false, 14, 0, 0},
+      {{{Opcode::kAbs, 7, 4, 0}, {Opcode::kAdd, 4, 3, 3}}, true, 14, 0, 5},
+      {{}, true, 5, 0, 0},
+  };
+  for (const Case& c : cases) {
+    Block b;
+    b.code = chain;
+    b.code.insert(b.code.end(), c.then.begin(), c.then.end());
+    Fuse(b);
+    ASSERT_FALSE(b.fused.empty());
+    EXPECT_EQ(Unstored(b.fused[0].op), !c.stored) << b.code.size() << " instructions";
+    std::vector<double> s = {2, 3, 5, 7, 0, 0, 0, 0};
+    Execute(b, s.data());
+    EXPECT_EQ(s[4], c.s4);
+    EXPECT_EQ(s[5], 25);
+    EXPECT_EQ(s[6], c.s6);
+    EXPECT_EQ(s[7], c.s7);
+  }
 }
 
 TEST(EvalFused, ExecuteRunsTheFusedStreamWhenThereIsOne) {
