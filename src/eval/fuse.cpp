@@ -2,10 +2,11 @@
 // `code` as one instruction of two operations, and the common functions run directly.
 //
 // The evaluation loop spends about as many machine instructions choosing an
-// instruction as doing it; a model's DYNAMIC is mostly + - * / in a row (chain-100: 8 of
-// every 9 instructions), so one dispatch for two halves that part of its cost. Each fused
-// instruction does the operations it stands for, in their order, storing every result
-// where `code` stores it: the slots after a block are the same bits either way.
+// instruction as doing it; a model's DYNAMIC is mostly + - * / in a row (a chain of
+// masses: all but one instruction), so one dispatch for two halves that part of its
+// cost. Each fused instruction does the operations it stands for, in their order; a
+// result is stored where `code` stores it unless the block writes that slot again before
+// anything reads it. The slots after a block are the same bits either way.
 #include <algorithm>
 #include <array>
 #include <cstdint>
