@@ -16,11 +16,27 @@ option(CSMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CSMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CSMP_FUZZ "Build the libFuzzer target (clang only)" OFF)
 option(CSMP_PYTHON "Build the Python module (when pybind11 and NumPy are found)" ON)
+option(CSMP_HOT_TEXT "Link csmp with the code a run executes laid out together (lld)" ON)
 
 include(cmake/Warnings.cmake)
 if(CSMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every function in a section of its own, so that the link of csmp can lay out the code
+# ordinary runs execute together, in the order of cmake/hot-text.txt (scripts/hot-text.sh
+# writes it): a small deck's run then touches a few dozen pages of code where it touched
+# a page in every 64 KiB of the program, and on a virtual machine each first touch of a
+# page is a fault of about ten microseconds (docs/performance.md, "Page faults").
+if(CSMP_HOT_TEXT AND NOT CSMP_SANITIZE AND NOT CSMP_FUZZ)
+  find_program(CSMP_LLD NAMES ld.lld)
+  if(CSMP_LLD)
+    add_compile_options(-ffunction-sections)
+    set(_csmp_hot_text ON)
+  else()
+    message(STATUS "ld.lld not found (Debian: lld): csmp is linked without its hot-text layout")
+  endif()
 endif()
 
 # --- dependencies (all from Debian 12; scripts/setup.sh installs them)
@@ -164,6 +180,17 @@ csmp_warnings(csmp)
 if(NOT CSMP_SANITIZE AND NOT CSMP_FUZZ)
   set_target_properties(csmp PROPERTIES CSMP_STATIC_DEPS ON)
   target_link_options(csmp PRIVATE -static-libstdc++ -static-libgcc)
+endif()
+if(_csmp_hot_text)
+  set(_csmp_order "${CMAKE_CURRENT_SOURCE_DIR}/cmake/hot-text.txt")
+  # Names the list has and the program does not (another compiler, changed code) are
+  # skipped: the layout is a matter of speed only.
+  # Written with write(), not through a mapping: the page cache then holds the new program
+  # in large folios, which a fault maps many pages of at once (a program written through a
+  # mapping faults a third more often until it is read from disk again).
+  target_link_options(csmp PRIVATE -fuse-ld=lld "LINKER:--symbol-ordering-file=${_csmp_order}"
+                      "LINKER:--no-warn-symbol-ordering" "LINKER:--no-mmap-output-file")
+  set_target_properties(csmp PROPERTIES LINK_DEPENDS "${_csmp_order}")
 endif()
 
 # --- the Python module `csmp` in build/python (import with PYTHONPATH=build/python)

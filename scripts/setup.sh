@@ -7,8 +7,9 @@
 # Debian's source package into build-deps/ (scripts/build-sundials.sh), also idempotent.
 set -euo pipefail
 
-# Build: compiler, CMake, Ninja and the libraries (header-only ones included; KLU from
-# libsuitesparse-dev is the sparse linear solver of METHOD STIFF).
+# Build: compiler, CMake, Ninja, lld (the link of csmp lays out its hot code) and the
+# libraries (header-only ones included; KLU from libsuitesparse-dev is the sparse linear
+# solver of METHOD STIFF).
 # Test: GoogleTest. Sanitize and fuzz: clang 14 with its runtime (ASan, UBSan,
 # libFuzzer live in libclang-rt-14-dev). Format check: clang-format. Plot: gnuplot.
 # JUnit report schema check (tests/junit.xsd): xmllint from libxml2-utils.
@@ -21,6 +22,7 @@ PACKAGES=(
   cmake
   ninja-build
   g++
+  lld
   libeigen3-dev
   libcli11-dev
   libboost-dev

@@ -15,7 +15,10 @@
 namespace csmp::out {
 namespace {
 
-constexpr std::size_t kFlushBytes = 1 << 16;
+// The rows go out a few pages at a time: a buffer that held a small deck's whole table
+// would touch (and, growing, copy) page after new page of memory, and on a virtual
+// machine a first touch of a page costs about ten microseconds (docs/performance.md).
+constexpr std::size_t kFlushBytes = 1 << 12;
 
 using Buffer = fmt::memory_buffer;
 

@@ -26,7 +26,8 @@ namespace {
 constexpr int kField = 13;
 constexpr std::size_t kMaxColumns = 9;  // more variables: transposed blocks
 constexpr std::size_t kBlockTimes = 9;  // output times per transposed block
-constexpr std::size_t kFlushBytes = 1 << 16;
+// Lines go out a few pages at a time (see csv_writer.cpp).
+constexpr std::size_t kFlushBytes = 1 << 12;
 // A value the driver did not pass (Row with too few values) prints as NAN.
 constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 
