@@ -121,27 +121,24 @@ std::vector<uint8_t> DeadAfterNext(const std::vector<Instr>& code) {
   return dead;
 }
 
-// x then y, both binary arithmetic, y reading x's result: the chain form.
+// x then y, both binary arithmetic, y reading x's result t: the chain form. Its second
+// operation, in fused.def's order: t + e, t - e, e - t, t * e, t / e, e / t.
 FusedInstr Chain(const Instr& x, const Instr& y, int first, bool dead) {
-  int second = 0;  // index into kChains' row: AddL, SubL, SubR, MulL, DivL, DivR
-  int32_t e = 0;
-  const bool left = y.a == x.dst;
+  const bool left = y.a == x.dst;  // t is y's first operand
+  const int32_t e = left ? y.b : y.a;
+  int second = 0;
   switch (y.op) {
     case Opcode::kAdd:
       second = 0;
-      e = left ? y.b : y.a;
       break;
     case Opcode::kSub:
       second = left ? 1 : 2;
-      e = left ? y.b : y.a;
       break;
     case Opcode::kMul:
       second = 3;
-      e = left ? y.b : y.a;
       break;
     default:
       second = left ? 4 : 5;
-      e = left ? y.b : y.a;
       break;
   }
   // t OP t: the other operand is x's result too, read from its slot, so it is stored.
