@@ -185,11 +185,8 @@ if(_csmp_hot_text)
   set(_csmp_order "${CMAKE_CURRENT_SOURCE_DIR}/cmake/hot-text.txt")
   # Names the list has and the program does not (another compiler, changed code) are
   # skipped: the layout is a matter of speed only.
-  # Written with write(), not through a mapping: the page cache then holds the new program
-  # in large folios, which a fault maps many pages of at once (a program written through a
-  # mapping faults a third more often until it is read from disk again).
   target_link_options(csmp PRIVATE -fuse-ld=lld "LINKER:--symbol-ordering-file=${_csmp_order}"
-                      "LINKER:--no-warn-symbol-ordering" "LINKER:--no-mmap-output-file")
+                      "LINKER:--no-warn-symbol-ordering")
   set_target_properties(csmp PROPERTIES LINK_DEPENDS "${_csmp_order}")
 endif()
 
