@@ -112,8 +112,8 @@ struct Block {
   /// locating a bad value and the tangents, still interprets `code`).
   NativeFn native = nullptr;
   /// When not empty, Execute runs this instead of `code` under IEEE arithmetic: the same
-  /// operations in the same order over the same slots, consecutive arithmetic
-  /// instructions paired (Fuse; Compile makes it for every block it can). Everything
+  /// operations in the same order, consecutive arithmetic instructions paired, leaving the
+  /// slots as `code` leaves them (Fuse; Compile makes it for every block it can). Everything
   /// else (S/360 arithmetic, locating a bad value, the tangents, the disassembly) reads `code`.
   std::vector<FusedInstr> fused;
   std::vector<StatementMark> marks;
@@ -328,7 +328,8 @@ Program Compile(const sema::Model& model);
 
 /// Makes `block.fused` from `block.code`: empty for a block with jumps (procedural code,
 /// implicit loops), which runs `code` itself. Compile calls it for every block; a block
-/// built or changed by hand runs `code` until it is called.
+/// built by hand runs `code` until it is called, and one whose `code` changes after it
+/// must be fused again (Execute would run the old stream).
 void Fuse(Block& block);
 
 /// Points every user-subprogram call of the program at `caller`.
