@@ -239,7 +239,7 @@ if(CSMP_BUILD_TESTS)
   csmp_test(cli csmp_sweep)
   if(TARGET test_cli)
     add_dependencies(test_cli csmp)
-    target_link_libraries(test_cli PRIVATE Eigen3::Eigen)
+    target_link_libraries(test_cli PRIVATE Eigen3::Eigen csmp_cli)
   endif()
   # A sweep sharded over GNU parallel, merged and compared with the unsharded run
   # (skipped, with the reason, when parallel is not installed).

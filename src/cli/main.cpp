@@ -19,6 +19,7 @@
 #include <tuple>
 
 #include "cli/exit_codes.hpp"
+#include "cli/heap_reserve.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/listing.hpp"
 #include "cli/merge_command.hpp"
@@ -80,6 +81,10 @@ int LoadModel(const CommonArgs& args, SourceSet& sources, DiagnosticSink& diag,
     return kExitIoError;
   }
   const std::string name = args.deck == "-" ? "<stdin>" : args.deck;
+  // The front end needs about 1.5 KiB of heap a card of 40-odd characters
+  // (docs/performance.md). The program's own, not LoadDeck's: the Python module
+  // must leave its interpreter's heap as it finds it.
+  ReserveHeap(text->size() * 32);
   return LoadDeck(name, std::move(*text), args, sources, diag, model, library);
 }
 
