@@ -42,17 +42,26 @@ std::string Expected(const std::string& deck) {
          "# end: FINTIM at TIME 2\n";
 }
 
-fs::path Folder(const std::string& name) {
-  fs::path dir = fs::path(::testing::TempDir()) /
-                 ("csmp_cli_prepare_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "sweep.csmp") << kDeck;
-  return dir;
-}
+// A folder of the test's own under the test temporary folder, removed with what the
+// test wrote in it when the test ends (pass or fail).
+struct Folder : fs::path {
+  explicit Folder(const std::string& name)
+      : fs::path(fs::path(::testing::TempDir()) /
+                 ("csmp_cli_prepare_" + std::to_string(::getpid()) + "_" + name)) {
+    fs::remove_all(*this);
+    fs::create_directories(*this);
+    std::ofstream(*this / "sweep.csmp") << kDeck;
+  }
+  ~Folder() {
+    std::error_code ec;
+    fs::remove_all(*this, ec);
+  }
+  Folder(const Folder&) = delete;
+  Folder& operator=(const Folder&) = delete;
+};
 
 TEST(CliPrepare, WrittenNextToTheOutputFile) {
-  fs::path dir = Folder("output");
+  const Folder dir("output");
   std::string deck = (dir / "sweep.csmp").string();
   Outcome o = RunCsmp("run '" + deck + "' -o '" + (dir / "table.txt").string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -66,7 +75,7 @@ TEST(CliPrepare, WrittenNextToTheOutputFile) {
 }
 
 TEST(CliPrepare, DefaultIsTheDeckNameInTheCurrentFolderAndPrepareNamesAFile) {
-  fs::path dir = Folder("default");
+  const Folder dir("default");
   std::string cmd = "cd '" + dir.string() + "' && '" + CSMP_BINARY +
                     "' run sweep.csmp >/dev/null 2>&1 && '" + CSMP_BINARY +
                     "' run sweep.csmp --prepare named.prep >/dev/null 2>&1";
@@ -76,7 +85,7 @@ TEST(CliPrepare, DefaultIsTheDeckNameInTheCurrentFolderAndPrepareNamesAFile) {
 }
 
 TEST(CliPrepare, AnUnwritablePrepareFileIsAnIoError) {
-  fs::path dir = Folder("unwritable");
+  const Folder dir("unwritable");
   Outcome o = RunCsmp("run '" + (dir / "sweep.csmp").string() + "' --prepare '" +
                       (dir / "no" / "x.prep").string() + "'");
   EXPECT_EQ(o.exit_code, 74);
@@ -106,7 +115,7 @@ TEST(CliPlot, SweepOnOneSetOfAxesWithLegendsNamedByK) {
   // scripts/setup.sh installs gnuplot-nox, so CI always draws; elsewhere say why not.
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
-  fs::path dir = Folder("plot");
+  const Folder dir("plot");
   fs::path plots = dir / "figures";
   Outcome o = RunCsmp("run '" + (dir / "sweep.csmp").string() + "' --prepare '" +
                       (dir / "s.prep").string() + "' --plot '" + plots.string() + "' --xy time,x");
@@ -151,7 +160,7 @@ TEST(CliPlot, SweepOnOneSetOfAxesWithLegendsNamedByK) {
 }
 
 TEST(CliPlot, MissingGnuplotIsAClearErrorAndKeepsTheScript) {
-  fs::path dir = Folder("nognuplot");
+  const Folder dir("nognuplot");
   fs::path plots = dir / "p";
   Outcome o =
       RunCsmp("run '" + (dir / "sweep.csmp").string() + "' -o '" + (dir / "t.txt").string() +
@@ -173,7 +182,7 @@ TEST(CliPlot, MissingGnuplotIsAClearErrorAndKeepsTheScript) {
 }
 
 TEST(CliPlot, BadXyRequestsAreUsageErrors) {
-  fs::path dir = Folder("badxy");
+  const Folder dir("badxy");
   std::string deck = (dir / "sweep.csmp").string();
   std::string prep = " --prepare '" + (dir / "s.prep").string() + "'";
   Outcome o =

@@ -26,13 +26,22 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-fs::path TempFolder(const std::string& name) {
-  fs::path dir =
-      fs::path(::testing::TempDir()) / ("csmp_prepare_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A folder of the test's own under the test temporary folder, removed with what the
+// test wrote in it when the test ends (pass or fail).
+struct TempFolder : fs::path {
+  explicit TempFolder(const std::string& name)
+      : fs::path(fs::path(::testing::TempDir()) /
+                 ("csmp_prepare_" + std::to_string(::getpid()) + "_" + name)) {
+    fs::remove_all(*this);
+    fs::create_directories(*this);
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(*this, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+};
 
 // A run samples A, B, C for other output cards; PREPARE names C then A.
 RunInfo SampleRun(int index, double k) {
@@ -46,7 +55,7 @@ RunInfo SampleRun(int index, double k) {
 }
 
 TEST(PrepareWriter, OneBlockPerRunWithTimeAndThePrepareVariables) {
-  fs::path dir = TempFolder("blocks");
+  const TempFolder dir("blocks");
   fs::path file = dir / "deck.prep";
   PrepareWriter w(file.string(), "decks/deck.csmp");
   w.Begin(SampleRun(1, 0.5));
@@ -84,7 +93,7 @@ TEST(PrepareWriter, OneBlockPerRunWithTimeAndThePrepareVariables) {
 }
 
 TEST(PrepareWriter, RunsWithoutPrepareWriteNothing) {
-  fs::path dir = TempFolder("none");
+  const TempFolder dir("none");
   PrepareWriter w((dir / "x.prep").string(), "x.csmp");
   RunInfo r = SampleRun(1, 1.0);
   r.prepare.clear();
@@ -98,7 +107,7 @@ TEST(PrepareWriter, RunsWithoutPrepareWriteNothing) {
 }
 
 TEST(PrepareWriter, FinishConditionNamedOnTheEndLine) {
-  fs::path dir = TempFolder("finish");
+  const TempFolder dir("finish");
   PrepareWriter w((dir / "f.prep").string(), "f.csmp");
   RunInfo r = SampleRun(1, 1.0);
   r.count = 1;
@@ -114,7 +123,7 @@ TEST(PrepareWriter, FinishConditionNamedOnTheEndLine) {
 }
 
 TEST(PrepareWriter, AnUnwritableFolderIsAnErrorAndLeavesNoFile) {
-  fs::path dir = TempFolder("bad");
+  const TempFolder dir("bad");
   fs::path file = dir / "missing" / "x.prep";
   PrepareWriter w(file.string(), "x.csmp");
   w.Begin(SampleRun(1, 1.0));
@@ -128,7 +137,7 @@ TEST(PrepareWriter, AnUnwritableFolderIsAnErrorAndLeavesNoFile) {
 }
 
 TEST(PrepareWriter, AnUnfinishedJobLeavesNoFile) {
-  fs::path dir = TempFolder("unfinished");
+  const TempFolder dir("unfinished");
   {
     PrepareWriter w((dir / "u.prep").string(), "u.csmp");
     w.Begin(SampleRun(1, 1.0));
@@ -141,7 +150,7 @@ TEST(PrepareWriter, AnUnfinishedJobLeavesNoFile) {
 // A pipe or device (as /dev/null) is written in place: a tmp file renamed onto
 // it would replace it. A FIFO stands in for the device, with a reader thread.
 TEST(PrepareWriter, APipeIsWrittenInPlaceNotReplaced) {
-  fs::path dir = TempFolder("fifo");
+  const TempFolder dir("fifo");
   fs::path fifo = dir / "pipe.prep";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string got;
@@ -167,7 +176,7 @@ TEST(PrepareWriter, APipeIsWrittenInPlaceNotReplaced) {
 }
 
 TEST(TeeObserver, EveryObserverSeesEveryCall) {
-  fs::path dir = TempFolder("tee");
+  const TempFolder dir("tee");
   PrepareWriter a((dir / "a.prep").string(), "d"), b((dir / "b.prep").string(), "d");
   TeeObserver tee({&a, &b});
   tee.Begin(SampleRun(1, 1.0));
