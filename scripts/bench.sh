@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
 # The benchmark suite (never part of the pass/fail tests; speed is measured, not asserted).
 #
-#   scripts/bench.sh [ratios|frontend|decks]... [REGEX]
+#   scripts/bench.sh [ratios|accuracy|frontend|decks]... [REGEX]
 #
 #   ratios    csmp against the hand-written C++ peer of ../shared/bench/cpp, built here
 #             against the same -O3 SUNDIALS (build-deps/sundials), every row of the
 #             ratio table in docs/performance.md measured side by side: the two whole
 #             processes alternate, run after run, and the table gives the medians and
 #             the median of the per-pair ratios (bench/alternate.cpp)
+#   accuracy  the same comparison at equal achieved accuracy: the peer's tolerances scaled
+#             by powers of ten until its end values are as close to the references as
+#             csmp's, then the two timed side by side as above
 #   frontend  `csmp check` on generated chain decks of 10^3 .. 10^5 cards: cards per
 #             second and peak resident memory per card (scripts/bench-frontend.sh)
 #   decks     each benchmark deck once more on its own: median wall time and the largest
 #             deviation of its end values from the tight-tolerance references of
 #             ../shared/bench/decks/README.md
 #
-# With no section named, all three, in that order. REGEX (anything that is not a section
+# With no section named, all four, in that order. REGEX (anything that is not a section
 # name) selects ratio rows and decks by name. Builds ./build with scripts/build.sh first
 # (which reconfigures build/), and the peer and the timer into build/bench/.
 # CSMP_BENCH_DECKS names the deck folder (default ../shared/bench/decks), CSMP_BENCH_PEER
@@ -29,11 +32,11 @@ runs=${CSMP_BENCH_RUNS:-7}
 sections=() sel=.
 for a in "$@"; do
   case "$a" in
-    ratios | frontend | decks) sections+=("$a") ;;
+    ratios | accuracy | frontend | decks) sections+=("$a") ;;
     *) sel=$a ;;
   esac
 done
-((${#sections[@]})) || sections=(ratios frontend decks)
+((${#sections[@]})) || sections=(ratios accuracy frontend decks)
 [[ -d "$decks" ]] || { echo "bench.sh: no deck folder $decks (set CSMP_BENCH_DECKS)" >&2; exit 1; }
 if [[ -n "${CSMP_BENCH_CSMP:-}" ]]; then
   csmp=$(realpath "$CSMP_BENCH_CSMP")
@@ -186,9 +189,118 @@ decks_section() {
   done
 }
 
+# --- csmp against the peer at equal achieved accuracy
+# The peer holds CVODE to the deck's RELERR/ABSERR with an RMS norm, csmp to CSMP's
+# per-state test (and RKS to 0.05 of it): at the same settings the two reach different
+# accuracies (M2 under RKS: csmp's X1 is 1E-9 off the reference where the peer's is 3E-6).
+# Here the peer's tolerances are scaled by powers of ten until its deviation from the
+# references is no larger than csmp's, and the two are timed at that scale.
+
+# The peer at RTOL 1e-6*S, ATOL 1e-9*S (the same source, its one tolerance line scaled).
+peer_scaled() {  # peer_scaled S: prints the program's path
+  local s=$1 f="$out/peer-tol/peer_$1"
+  if [[ ! -x "$f" || "$peer_src/peer_cvode.cpp" -nt "$f" ]]; then
+    mkdir -p "$out/peer-tol"
+    sed "s/static const double RTOL = 1e-6, ATOL = 1e-9;/static const double RTOL = 1e-6 * $s, ATOL = 1e-9 * $s;/" \
+      "$peer_src/peer_cvode.cpp" >"$tmp/peer_$s.cpp"
+    grep -q "RTOL = 1e-6 \* $s" "$tmp/peer_$s.cpp" || {
+      echo "bench.sh: the peer's tolerance line is not 'static const double RTOL = 1e-6, ATOL = 1e-9;'" >&2
+      return 1
+    }
+    local sun=build-deps/sundials
+    g++ -O2 -std=c++17 -isystem "$sun/include" "$tmp/peer_$s.cpp" -o "$f" \
+      "$sun"/lib/libsundials_{cvode,arkode,sunnonlinsolfixedpoint,sunnonlinsolnewton}.a \
+      "$sun"/lib/libsundials_{sunlinsoldense,sunmatrixdense,nvecserial,generic}.a -lm
+  fi
+  echo "$f"
+}
+
+# Largest absolute deviation of the named values from the references, %.2e: from the
+# last row of csmp's CSV, or from the peer's "name=value" line (MAP: NAME=peer_name ...).
+csv_dev() {  # csv_dev CSV SPEC
+  awk -F, -v spec="$2" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    { for (i = 1; i <= NF; i++) last[i] = $i }
+    END { n = split(spec, items, " "); w = 0
+      for (k = 1; k <= n; k++) { split(items[k], kv, "="); d = last[col[kv[1]]] - kv[2]
+        if (d < 0) d = -d; if (d > w) w = d }
+      printf "%.2e\n", w }' "$1"
+}
+peer_dev() {  # peer_dev LINE SPEC MAP
+  awk -v line="$1" -v spec="$2" -v map="$3" 'BEGIN {
+    n = split(line, tok, " "); for (i = 1; i <= n; i++) if (split(tok[i], kv, "=") == 2) val[kv[1]] = kv[2]
+    n = split(map, m, " "); for (i = 1; i <= n; i++) { split(m[i], kv, "="); name[kv[1]] = kv[2] }
+    n = split(spec, items, " "); w = 0
+    for (k = 1; k <= n; k++) { split(items[k], kv, "="); if (!(name[kv[1]] in val)) { print "nan"; exit }
+      d = val[name[kv[1]]] - kv[2]; if (d < 0) d = -d; if (d > w) w = d }
+    printf "%.2e\n", w }'
+}
+
+equal_accuracy() {
+  build_peer
+  local chain
+  chain=$(chain_deck 10000)
+  local ship="X=1.333282927 Y=0.246999247 PSI=25.42858027"
+  local m2="X1=-0.9438466877 V1=-0.007854521631" vdp="X1=-1.510606937 X2=0.001178380001"
+  # row | csmp command | peer arguments | references | csmp name=peer name
+  local rows=(
+    "M1 ship (RKS; peer CVODE Adams)|$csmp run $decks/m1_ship.csm --format csv|ship|$ship|X=x Y=y PSI=psi"
+    "M1 ship (RKS; peer ARKODE Dormand-Prince)|$csmp run $decks/m1_ship.csm --format csv|ship dp5|$ship|X=x Y=y PSI=psi"
+    "M3 Van der Pol (STIFF)|$csmp run $decks/m3_vdp.csm --format csv|vdp|$vdp|X1=y1 X2=y2"
+    "M3 Van der Pol, DELMAX=FINTIM|$csmp run $decks/m3_vdp.csm --format csv --set DELMAX=3000|vdp|$vdp|X1=y1 X2=y2"
+    "M2 chain-10000 (RKS; peer CVODE Adams)|$csmp run $chain --format csv|chain 10000|$m2|X1=x1 V1=v1"
+    "M2 chain-10000 (RKS; peer ARKODE Dormand-Prince)|$csmp run $chain --format csv|chain 10000 dp5|$m2|X1=x1 V1=v1"
+    "M2 chain-10000 --method MILNE|$csmp run $chain --format csv --method MILNE|chain 10000|$m2|X1=x1 V1=v1"
+  )
+  local scales=(1e3 1e2 1e1 1 1e-1 1e-2 1e-3 1e-4 1e-5 1e-6 1e-7)
+  machine_line
+  echo "runs: 1 warm-up pair + $runs timed pairs per row, alternating; the peer at the loosest"
+  echo "scale S of its tolerances (RTOL 1e-6*S, ATOL 1e-9*S) whose deviation from the references,"
+  echo "and the next tighter one's, is no larger than csmp's (deviation: the largest absolute one"
+  echo "of the listed end values from ../shared/bench/decks/README.md's references)"
+  echo
+  echo "| model | csmp deviation | peer S | peer deviation (at 1) | csmp s | peer s | csmp / peer |"
+  echo "|---|---|---|---|---|---|---|"
+  local r name a b spec map mine devs i s p res ma mb ratio
+  for r in "${rows[@]}"; do
+    IFS='|' read -r name a b spec map <<<"$r"
+    [[ "$name" =~ $sel ]] || continue
+    # shellcheck disable=SC2086
+    $a >"$tmp/acc.csv" 2>/dev/null || { echo "| $name | FAILED | | | | | |"; continue; }
+    mine=$(csv_dev "$tmp/acc.csv" "$spec")
+    devs=()
+    for s in "${scales[@]}"; do
+      p=$(peer_scaled "$s")
+      # shellcheck disable=SC2086
+      devs+=("$(peer_dev "$("$p" $b)" "$spec" "$map")")
+    done
+    local pick=""
+    for ((i = 0; i + 1 < ${#scales[@]}; i++)); do
+      if awk -v x="${devs[i]}" -v y="${devs[i + 1]}" -v m="$mine" 'BEGIN { exit !(x <= m && y <= m) }'; then
+        pick=$i
+        break
+      fi
+    done
+    local at1=${devs[3]}
+    if [[ -z "$pick" ]]; then
+      echo "| $name | $mine | none to 1e-7 | $at1 | | | |"
+      continue
+    fi
+    p=$(peer_scaled "${scales[pick]}")
+    # shellcheck disable=SC2086
+    if ! res=$("$out/alternate" "$runs" -- $a -- $p $b 2>"$tmp/err"); then
+      echo "| $name | FAILED: $(head -n 1 "$tmp/err") | | | | | |"
+      continue
+    fi
+    read -r ma mb ratio _ _ <<<"$res"
+    printf '| %s | %s | %s (%s) | %s | %.3f | %.3f | %.2fx |\n' "$name" "$mine" "${scales[pick]}" \
+      "${devs[pick]}" "$at1" "$ma" "$mb" "$ratio"
+  done
+}
+
 for section in "${sections[@]}"; do
   case "$section" in
     ratios) echo "== csmp / hand-written C++ on the same SUNDIALS (-O3)"; ratios ;;
+    accuracy) echo "== csmp / the same peer at equal achieved accuracy"; equal_accuracy ;;
     frontend) echo "== front end: csmp check on generated chain decks"; scripts/bench-frontend.sh "$csmp" ;;
     decks) echo "== benchmark decks, with their reference check"; decks_section ;;
   esac
