@@ -5,8 +5,8 @@
 
 #include <charconv>
 #include <cstdlib>
-#include <thread>
 
+#include "base/cpus.hpp"
 #include "cli/text.hpp"
 
 namespace csmp::cli {
@@ -112,7 +112,7 @@ bool ReadSweepArgs(const SweepArgs& args, sweep::Request& request, int& jobs,
     diag.Error({}, "--summary-only needs --summary FILE: the runs would print nothing");
     ok = false;
   }
-  jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = UsableCpus();
   if (!args.jobs.empty()) {
     if (!ReadWhole(args.jobs, v) || v < 1 || v > 1024) {
       diag.Error({},

@@ -14,6 +14,7 @@
 #include <regex>
 #include <thread>
 
+#include "base/cpus.hpp"
 #include "cli/child_process.hpp"
 #include "cli/junit.hpp"
 #include "cli/output_file.hpp"
@@ -99,7 +100,7 @@ std::vector<CaseResult> RunAll(const std::vector<TestCase>& cases, const TestArg
   std::vector<bool> known(cases.size(), false);
   std::vector<Running> running;
   size_t next = 0, printed = 0;
-  int jobs = args.jobs > 0 ? args.jobs : std::max(1u, std::thread::hardware_concurrency());
+  int jobs = args.jobs > 0 ? args.jobs : UsableCpus();
   while (printed < cases.size()) {
     if (g_interrupted) {
       for (Running& r : running) r.child->Kill();
@@ -203,7 +204,7 @@ CLI::App* AddTestCommand(CLI::App& app, TestArgs& args, bool with_options) {
       "passed, 1 any failed, 74 unreadable input");
   if (!with_options) return cmd;
   cmd->add_option("paths", args.paths, "decks or folders (default: the current folder)");
-  cmd->add_option("-j,--jobs", args.jobs, "decks run at once (default: one per processor)")
+  cmd->add_option("-j,--jobs", args.jobs, "decks run at once (default: one per processor csmp may use)")
       ->check(WholeNumber(1, 256));
   cmd->add_option("--timeout", args.timeout, "seconds a deck may run (default 60)")
       ->check(PositiveValue());

@@ -16,7 +16,7 @@ with the same messages (a bad one raises UsageError before anything runs):
   jacobian --jacobian auto|dense|sparse|dq: METHOD STIFF's Jacobian (default auto: exact)
   native   --native: DYNAMIC as machine code from the system's C compiler, cached
            (same results; a RuntimeWarning says why when it stays interpreted)
-  jobs     --jobs N: runs executed at once (default: every core)
+  jobs     --jobs N: runs executed at once (default: every processor it may use)
   sweep    {name: [v1, v2, ...]} or {name: "LO:HI:N[:log]"}: --sweep (every combination)
   zip      as sweep, the lists paired value by value: --zip
   samples, seed, dist, design   --samples N, --seed S, --dist {name: "uniform(A,B)"},
