@@ -81,10 +81,11 @@ int LoadModel(const CommonArgs& args, SourceSet& sources, DiagnosticSink& diag,
     return kExitIoError;
   }
   const std::string name = args.deck == "-" ? "<stdin>" : args.deck;
-  // The front end needs about 1.5 KiB of heap a card of 40-odd characters
-  // (docs/performance.md). The program's own, not LoadDeck's: the Python module
-  // must leave its interpreter's heap as it finds it.
-  ReserveHeap(text->size() * 32);
+  // The front end needs up to 1.5 KiB of heap a card of 40-odd characters, about 36
+  // bytes a byte of deck (docs/performance.md); twice that is reserved, of which only
+  // what is touched becomes resident. The program's own, not LoadDeck's: the Python
+  // module must leave its interpreter's heap as it finds it.
+  ReserveHeap(text->size() * 64);
   return LoadDeck(name, std::move(*text), args, sources, diag, model, library);
 }
 
