@@ -260,26 +260,31 @@ equal_accuracy() {
   echo
   echo "| model | csmp deviation | peer S | peer deviation (at 1) | csmp s | peer s | csmp / peer |"
   echo "|---|---|---|---|---|---|---|"
-  local r name a b spec map mine devs i s p res ma mb ratio
+  local r name a b spec map mine devs i p res ma mb ratio
   for r in "${rows[@]}"; do
     IFS='|' read -r name a b spec map <<<"$r"
     [[ "$name" =~ $sel ]] || continue
     # shellcheck disable=SC2086
     $a >"$tmp/acc.csv" 2>/dev/null || { echo "| $name | FAILED | | | | | |"; continue; }
     mine=$(csv_dev "$tmp/acc.csv" "$spec")
+    # From the loosest scale on, each run once, until two in a row are as close as csmp.
     devs=()
-    for s in "${scales[@]}"; do
-      p=$(peer_scaled "$s")
-      # shellcheck disable=SC2086
-      devs+=("$(peer_dev "$("$p" $b)" "$spec" "$map")")
-    done
     local pick=""
-    for ((i = 0; i + 1 < ${#scales[@]}; i++)); do
-      if awk -v x="${devs[i]}" -v y="${devs[i + 1]}" -v m="$mine" 'BEGIN { exit !(x <= m && y <= m) }'; then
-        pick=$i
+    for ((i = 0; i < ${#scales[@]}; i++)); do
+      p=$(peer_scaled "${scales[i]}")
+      # shellcheck disable=SC2086
+      devs[i]=$(peer_dev "$("$p" $b)" "$spec" "$map")
+      if ((i > 0)) && awk -v x="${devs[i - 1]}" -v y="${devs[i]}" -v m="$mine" \
+        'BEGIN { exit !(x <= m && y <= m) }'; then
+        pick=$((i - 1))
         break
       fi
     done
+    if [[ -z "${devs[3]:-}" ]]; then
+      p=$(peer_scaled 1)
+      # shellcheck disable=SC2086
+      devs[3]=$(peer_dev "$("$p" $b)" "$spec" "$map")
+    fi
     local at1=${devs[3]}
     if [[ -z "$pick" ]]; then
       echo "| $name | $mine | none to 1e-7 | $at1 | | | |"
