@@ -32,9 +32,21 @@ class ModelSystem final : public solve::OdeSystem {
   /// Puts (t, y) into the slots and runs DYNAMIC (computed values and rates).
   void Evaluate(double t, const double* y) {
     const size_t n = p_.state_slots.size();
-    for (size_t i = 0; i < n; ++i) slots_[p_.state_slots[i]] = y[i];
-    slots_[p_.time_slot] = t;
-    eval::Execute(p_.dynamic, slots_, rt_);
+    const int32_t* to = p_.state_slots.data();
+    double* slots = slots_;
+    // Four at a time: on a model of many states the scatter (and the gather of the rates
+    // below) cost half as much as the model's own arithmetic.
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      const double a = y[i], b = y[i + 1], c = y[i + 2], d = y[i + 3];
+      slots[to[i]] = a;
+      slots[to[i + 1]] = b;
+      slots[to[i + 2]] = c;
+      slots[to[i + 3]] = d;
+    }
+    for (; i < n; ++i) slots[to[i]] = y[i];
+    slots[p_.time_slot] = t;
+    eval::Execute(p_.dynamic, slots, rt_);
   }
 
   /// An output point (a printed row, PREPARE, DEBUG, TERMINAL's values): DYNAMIC at
@@ -220,17 +232,23 @@ class ModelSystem final : public solve::OdeSystem {
   /// sums, so that each waits on the other's addition less).
   bool Gather(double* ydot, size_t n) const {
     const int32_t* from = p_.rate_slots.data();
-    double s0 = 0, s1 = 0;
+    const double* slots = slots_;
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
     size_t i = 0;
-    for (; i + 2 <= n; i += 2) {
-      const double a = slots_[from[i]], b = slots_[from[i + 1]];
+    for (; i + 4 <= n; i += 4) {
+      const double a = slots[from[i]], b = slots[from[i + 1]];
+      const double c = slots[from[i + 2]], d = slots[from[i + 3]];
       ydot[i] = a;
       ydot[i + 1] = b;
+      ydot[i + 2] = c;
+      ydot[i + 3] = d;
       s0 += a * 0.0;
       s1 += b * 0.0;
+      s2 += c * 0.0;
+      s3 += d * 0.0;
     }
-    if (i < n) s0 += (ydot[i] = slots_[from[i]]) * 0.0;
-    return !std::isnan(s0 + s1);
+    for (; i < n; ++i) s0 += (ydot[i] = slots[from[i]]) * 0.0;
+    return !std::isnan(s0 + s1 + s2 + s3);
   }
 
   /// An evaluation for the solver (a stage, an iteration, root finding): not a point of

@@ -1,0 +1,91 @@
+// ModelSystem::Derivatives: the states reach the slots and the rates come back in state
+// order, for every count of states (the loops take four at a time and then the rest), and a
+// rate without a value (NaN, or infinite: the test multiplies by zero) is seen wherever it
+// stands.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/diagnostics.hpp"
+#include "driver/model_system.hpp"
+#include "eval/program.hpp"
+#include "parse/parse_deck.hpp"
+#include "sema/analyze.hpp"
+
+namespace csmp::driver {
+namespace {
+
+// n states X1..Xn with rates Rk = 2*Xk + k, written in reverse order so that the slots
+// of the states and of the rates are not in state order.
+std::string Deck(int n) {
+  std::string text;
+  for (int k = n; k >= 1; --k) {
+    const std::string i = std::to_string(k);
+    text += "   R" + i + " = 2.0*X" + i + " + " + i + ".0\n";
+    text += "   X" + i + " = INTGRL(0.0, R" + i + ")\n";
+  }
+  return text + "TIMER FINTIM=1.0, PRDEL=0.5\nEND\nSTOP\n";
+}
+
+struct Loaded {
+  SourceSet sources;
+  DiagnosticSink diag;
+  std::optional<sema::Model> model;
+  eval::Program prog;
+  std::vector<double> slots;
+  eval::Runtime rt;
+};
+
+void Load(int n, Loaded& l) {
+  ast::Deck deck = parse::ParseText(l.sources, "deck.csmp", Deck(n), l.diag);
+  ASSERT_FALSE(l.diag.has_errors());
+  l.model = sema::Analyze(deck, l.diag, {});
+  ASSERT_TRUE(l.model.has_value());
+  l.prog = eval::Compile(*l.model);
+  l.slots = l.prog.initial_slots;
+  eval::Execute(l.prog.initial, l.slots.data(), &l.rt);
+}
+
+TEST(ModelSystemDerivatives, EveryStateInAndEveryRateOutForOneToNineStates) {
+  for (int n = 1; n <= 9; ++n) {
+    Loaded l;
+    Load(n, l);
+    ASSERT_EQ(l.prog.state_slots.size(), static_cast<size_t>(n));
+    ModelSystem system(l.prog, l.slots.data(), &l.rt);
+    std::vector<double> y(n), ydot(n, -1.0);
+    for (int j = 0; j < n; ++j) y[j] = 0.25 * (j + 1) - 1.0;
+    ASSERT_TRUE(system.Derivatives(0.0, y.data(), ydot.data())) << n;
+    for (int j = 0; j < n; ++j) {
+      // State j is Xk for the k its slot names.
+      const std::string& name = l.model->symbols[l.prog.state_slots[j]].name;
+      const double k = std::stod(name.substr(1));
+      EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << name;
+      EXPECT_EQ(ydot[j], 2.0 * y[j] + k) << name << " of " << n;
+    }
+  }
+}
+
+TEST(ModelSystemDerivatives, ARateWithoutAValueFailsWhereverItStands) {
+  for (int n = 1; n <= 9; ++n) {
+    for (int bad = 0; bad < n; ++bad) {
+      for (double v :
+           {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        Loaded l;
+        Load(n, l);
+        ModelSystem system(l.prog, l.slots.data(), &l.rt);
+        std::vector<double> y(n, 0.5), ydot(n);
+        y[bad] = v;
+        EXPECT_FALSE(system.Derivatives(0.0, y.data(), ydot.data()))
+            << "state " << bad << " of " << n << " is " << v;
+        EXPECT_TRUE(system.failed());
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace csmp::driver
