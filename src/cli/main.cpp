@@ -545,7 +545,8 @@ void AddRunOptions(CLI::App* cmd, RunArgs& args) {
                   "FILE: one row per run (end, min, max of every PRINT variable); JSON if "
                   "FILE ends in .json, else CSV");
   cmd->add_flag("--summary-only", sw.summary_only, "write the --summary only, no tables");
-  cmd->add_option("--jobs", sw.jobs, "N: runs executed at once (default: every processor csmp may use)");
+  cmd->add_option("--jobs", sw.jobs,
+                  "N: runs executed at once (default: every processor csmp may use)");
 }
 
 void AddCompareOptions(CLI::App* cmd, CompareArgs& args) {

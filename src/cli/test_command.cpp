@@ -204,7 +204,8 @@ CLI::App* AddTestCommand(CLI::App& app, TestArgs& args, bool with_options) {
       "passed, 1 any failed, 74 unreadable input");
   if (!with_options) return cmd;
   cmd->add_option("paths", args.paths, "decks or folders (default: the current folder)");
-  cmd->add_option("-j,--jobs", args.jobs, "decks run at once (default: one per processor csmp may use)")
+  cmd->add_option("-j,--jobs", args.jobs,
+                  "decks run at once (default: one per processor csmp may use)")
       ->check(WholeNumber(1, 256));
   cmd->add_option("--timeout", args.timeout, "seconds a deck may run (default 60)")
       ->check(PositiveValue());

@@ -13,7 +13,9 @@ namespace {
 TEST(UsableCpus, AtLeastOneAndNoMoreThanTheMachineHas) {
   EXPECT_GE(UsableCpus(), 1);
   unsigned all = std::thread::hardware_concurrency();
-  if (all > 0) EXPECT_LE(UsableCpus(), static_cast<int>(all));
+  if (all > 0) {
+    EXPECT_LE(UsableCpus(), static_cast<int>(all));
+  }
 }
 
 TEST(UsableCpus, FollowsTheAffinityMask) {

@@ -28,7 +28,7 @@ struct Mapping {
   bool huge = false;  // VmFlags has "hg" (madvise MADV_HUGEPAGE)
 };
 
-std::vector<Mapping> Mappings() {
+[[maybe_unused]] std::vector<Mapping> Mappings() {
   std::vector<Mapping> maps;
   std::ifstream smaps("/proc/self/smaps");
   std::string line;
