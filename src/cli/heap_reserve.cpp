@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +29,10 @@ constexpr std::size_t kStep = std::size_t{64} << 10;
 
 bool ReserveHeap(std::size_t bytes) {
   if (bytes < kSmallest) return false;
+  // Under a limit of address space (ulimit -v) the reservation's unused part would count
+  // against it and could make a later allocation fail that would otherwise fit.
+  rlimit as{};
+  if (getrlimit(RLIMIT_AS, &as) != 0 || as.rlim_cur != RLIM_INFINITY) return false;
   bytes = std::min(bytes, kLargest);
   // Large vectors would otherwise each get a mapping of their own, outside the
   // reserved heap, and be faulted in afresh at every reallocation; freed memory

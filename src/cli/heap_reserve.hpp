@@ -11,9 +11,9 @@ namespace csmp::cli {
 // and blocks below 32 MiB come from it rather than from mappings of their own. The
 // AST, sema's expressions and the compiled program then land in 2 MiB pages instead
 // of faulting in 4 KiB at a time (on a virtual machine a first touch of a page costs
-// about 10 us). Below 4 MiB it does nothing. Advisory only: where the kernel or the C
-// library cannot do it, the heap grows as it always would. Returns whether huge
-// pages were asked for.
+// about 10 us). Below 4 MiB, and under a limit of address space (RLIMIT_AS), it does
+// nothing. Advisory only: where the kernel or the C library cannot do it, the heap
+// grows as it always would. Returns whether huge pages were asked for.
 bool ReserveHeap(std::size_t bytes);
 
 }  // namespace csmp::cli

@@ -2,6 +2,9 @@
 // transparent huge pages (the kernel's VmFlags "hg") and kept, and the front end's
 // small allocations are then served from it.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -47,6 +50,23 @@ struct Mapping {
 
 TEST(HeapReserve, DoesNothingForASmallDeck) {
   EXPECT_FALSE(cli::ReserveHeap(std::size_t{1} << 20));
+}
+
+TEST(HeapReserve, DoesNothingUnderALimitOfAddressSpace) {
+  // In a child process, whose limit and heap are its own.
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    rlimit as{};
+    getrlimit(RLIMIT_AS, &as);
+    as.rlim_cur = std::size_t{8} << 30;
+    if (setrlimit(RLIMIT_AS, &as) != 0) _exit(2);
+    _exit(cli::ReserveHeap(std::size_t{64} << 20) ? 1 : 0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: reserved under the limit; 2: no limit could be set";
 }
 
 TEST(HeapReserve, MarksTheHeapForHugePagesAndServesSmallAllocationsFromIt) {
