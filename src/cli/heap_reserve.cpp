@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <cstdlib>
 
@@ -38,7 +39,7 @@ bool ReserveHeap(std::size_t bytes) {
   // reserved heap, and be faulted in afresh at every reallocation; freed memory
   // stays in the heap for the next stage instead of going back to the kernel.
   if (!mallopt(M_MMAP_THRESHOLD, kMmapThreshold)) return false;
-  mallopt(M_TRIM_THRESHOLD, static_cast<int>(2 * bytes));
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(std::min<std::size_t>(2 * bytes, INT_MAX)));
   // One request larger than the free top of the heap, with M_TOP_PAD at `bytes`: glibc
   // grows the heap by brk once, by the request and the pad, and writes only the pages
   // where the block and the new top begin. A 2 MiB range the kernel has already given
