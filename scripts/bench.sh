@@ -50,6 +50,15 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 # --- the peer and the timer, built beside csmp
+compile_peer() {  # compile_peer SOURCE PROGRAM
+  # As ../shared/bench/cpp/CMakeLists.txt builds peer_cvode_o2 (-O2, static SUNDIALS), but
+  # linked to csmp's own SUNDIALS (build-deps, -O3), so that both use the same library.
+  local sun=build-deps/sundials
+  g++ -O2 -std=c++17 -isystem "$sun/include" "$1" -o "$2" \
+    "$sun"/lib/libsundials_{cvode,arkode,sunnonlinsolfixedpoint,sunnonlinsolnewton}.a \
+    "$sun"/lib/libsundials_{sunlinsoldense,sunmatrixdense,nvecserial,generic}.a -lm
+}
+
 build_peer() {
   local sun=build-deps/sundials
   [[ -f "$sun/lib/libsundials_cvode.a" ]] || {
@@ -59,11 +68,7 @@ build_peer() {
   [[ -f "$peer_src/peer_cvode.cpp" ]] || { echo "bench.sh: no $peer_src/peer_cvode.cpp" >&2; return 1; }
   if [[ ! -x "$out/peer_cvode_o2" || "$peer_src/peer_cvode.cpp" -nt "$out/peer_cvode_o2" ||
         "$sun/.csmp-sundials-version" -nt "$out/peer_cvode_o2" ]]; then
-    # As ../shared/bench/cpp/CMakeLists.txt builds peer_cvode_o2 (-O2, static SUNDIALS), but
-    # linked to csmp's own SUNDIALS (build-deps, -O3), so that both use the same library.
-    g++ -O2 -std=c++17 -isystem "$sun/include" "$peer_src/peer_cvode.cpp" -o "$out/peer_cvode_o2" \
-      "$sun"/lib/libsundials_{cvode,arkode,sunnonlinsolfixedpoint,sunnonlinsolnewton}.a \
-      "$sun"/lib/libsundials_{sunlinsoldense,sunmatrixdense,nvecserial,generic}.a -lm
+    compile_peer "$peer_src/peer_cvode.cpp" "$out/peer_cvode_o2"
   fi
   if [[ ! -x "$out/alternate" || bench/alternate.cpp -nt "$out/alternate" ]]; then
     g++ -O2 -std=c++20 -Wall -Wextra -Werror bench/alternate.cpp -o "$out/alternate"
@@ -146,24 +151,33 @@ cases=(
   "m4_sweep_list|sum"
 )
 
-# Largest absolute deviation of the named columns of the last CSV row from the references;
-# for the sweeps, the sums of X and |Y| at each run's last row (the peer table's check).
+# Largest absolute deviation of the named values from the references, in FORMAT (default
+# %.2e): from the last row of csmp's CSV, or from the peer's "name=value" line (MAP:
+# NAME=peer_name ...).
+csv_dev() {  # csv_dev CSV SPEC [FORMAT]
+  awk -F, -v spec="$2" -v fmt="${3:-%.2e}" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    { for (i = 1; i <= NF; i++) last[i] = $i }
+    END { n = split(spec, items, " "); w = 0
+      for (k = 1; k <= n; k++) { split(items[k], kv, "="); d = last[col[kv[1]]] - kv[2]
+        if (d < 0) d = -d; if (d > w) w = d }
+      printf fmt "\n", w }' "$1"
+}
+
+# The check of a deck's CSV: the largest deviation of the named columns of the last row
+# from the references; for the sweeps, the sums of X and |Y| at each run's last row (the
+# peer table's check).
 check() {  # check CSV SPEC
-  awk -F, -v spec="$2" '
+  if [[ "$2" != sum ]]; then
+    printf 'max abs dev %s' "$(csv_dev "$1" "$2" %.1e)"
+    return
+  fi
+  awk -F, '
     NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
     { if ($1 != run && NR > 2) { sx += lastx; sy += (lasty < 0 ? -lasty : lasty) }
-      run = $1; lastx = $col["X"]; lasty = $col["Y"]; for (i = 1; i <= NF; i++) last[i] = $i }
+      run = $1; lastx = $col["X"]; lasty = $col["Y"] }
     END {
-      if (spec == "sum") {
-        sx += lastx; sy += (lasty < 0 ? -lasty : lasty)
-        printf "sum X=%.6f sum|Y|=%.6f (peers: 3594.42 / 7134.13)", sx, sy; exit
-      }
-      n = split(spec, items, " "); worst = 0
-      for (k = 1; k <= n; k++) {
-        split(items[k], kv, "="); d = last[col[kv[1]]] - kv[2]; if (d < 0) d = -d
-        if (d > worst) worst = d
-      }
-      printf "max abs dev %.1e", worst
+      sx += lastx; sy += (lasty < 0 ? -lasty : lasty)
+      printf "sum X=%.6f sum|Y|=%.6f (peers: 3594.42 / 7134.13)", sx, sy
     }' "$1"
 }
 
@@ -207,24 +221,12 @@ peer_scaled() {  # peer_scaled S: prints the program's path
       echo "bench.sh: the peer's tolerance line is not 'static const double RTOL = 1e-6, ATOL = 1e-9;'" >&2
       return 1
     }
-    local sun=build-deps/sundials
-    g++ -O2 -std=c++17 -isystem "$sun/include" "$tmp/peer_$s.cpp" -o "$f" \
-      "$sun"/lib/libsundials_{cvode,arkode,sunnonlinsolfixedpoint,sunnonlinsolnewton}.a \
-      "$sun"/lib/libsundials_{sunlinsoldense,sunmatrixdense,nvecserial,generic}.a -lm
+    compile_peer "$tmp/peer_$s.cpp" "$f"
   fi
   echo "$f"
 }
 
-# Largest absolute deviation of the named values from the references, %.2e: from the
-# last row of csmp's CSV, or from the peer's "name=value" line (MAP: NAME=peer_name ...).
-csv_dev() {  # csv_dev CSV SPEC
-  awk -F, -v spec="$2" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-    { for (i = 1; i <= NF; i++) last[i] = $i }
-    END { n = split(spec, items, " "); w = 0
-      for (k = 1; k <= n; k++) { split(items[k], kv, "="); d = last[col[kv[1]]] - kv[2]
-        if (d < 0) d = -d; if (d > w) w = d }
-      printf "%.2e\n", w }' "$1"
-}
+# The same deviation from the peer's "name=value" line (MAP: NAME=peer_name ...).
 peer_dev() {  # peer_dev LINE SPEC MAP
   awk -v line="$1" -v spec="$2" -v map="$3" 'BEGIN {
     n = split(line, tok, " "); for (i = 1; i <= n; i++) if (split(tok[i], kv, "=") == 2) val[kv[1]] = kv[2]
