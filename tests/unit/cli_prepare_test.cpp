@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "cli_support.hpp"
+#include "scratch_folder.hpp"
 
 namespace csmp::testing {
 namespace {
@@ -42,22 +43,11 @@ std::string Expected(const std::string& deck) {
          "# end: FINTIM at TIME 2\n";
 }
 
-// A folder of the test's own under the test temporary folder, removed with what the
-// test wrote in it when the test ends (pass or fail).
-struct Folder : fs::path {
-  explicit Folder(const std::string& name)
-      : fs::path(fs::path(::testing::TempDir()) /
-                 ("csmp_cli_prepare_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(*this);
-    fs::create_directories(*this);
+// A scratch folder holding the sweep deck as sweep.csmp.
+struct Folder : ScratchFolder {
+  explicit Folder(const std::string& name) : ScratchFolder("csmp_cli_prepare", name) {
     std::ofstream(*this / "sweep.csmp") << kDeck;
   }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(*this, ec);
-  }
-  Folder(const Folder&) = delete;
-  Folder& operator=(const Folder&) = delete;
 };
 
 TEST(CliPrepare, WrittenNextToTheOutputFile) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "output/prepare_writer.hpp"
+#include "scratch_folder.hpp"
 
 namespace csmp::out {
 namespace {
@@ -26,21 +27,8 @@ std::string Slurp(const fs::path& p) {
   return s.str();
 }
 
-// A folder of the test's own under the test temporary folder, removed with what the
-// test wrote in it when the test ends (pass or fail).
-struct TempFolder : fs::path {
-  explicit TempFolder(const std::string& name)
-      : fs::path(fs::path(::testing::TempDir()) /
-                 ("csmp_prepare_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(*this);
-    fs::create_directories(*this);
-  }
-  ~TempFolder() {
-    std::error_code ec;
-    fs::remove_all(*this, ec);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
+struct TempFolder : testing::ScratchFolder {
+  explicit TempFolder(const std::string& name) : ScratchFolder("csmp_prepare", name) {}
 };
 
 // A run samples A, B, C for other output cards; PREPARE names C then A.
