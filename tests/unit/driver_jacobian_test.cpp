@@ -11,11 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "base/diagnostics.hpp"
 #include "driver/model_system.hpp"
+#include "driver_test_support.hpp"
 #include "eval/program.hpp"
-#include "parse/parse_deck.hpp"
-#include "sema/analyze.hpp"
 #include "solve/jacobian.hpp"
 
 namespace csmp::driver {
@@ -23,44 +21,23 @@ namespace {
 
 using Matrix = std::vector<std::vector<double>>;  // [row][column]
 
-class JacobianTest : public ::testing::Test {
+class JacobianTest : public ::testing::Test, protected CompiledDeck {
  protected:
   void Load(std::string_view text) {
-    ast::Deck deck = parse::ParseText(sources_, "deck.csmp", text, diag_);
-    ASSERT_FALSE(diag_.has_errors());
-    model_ = sema::Analyze(deck, diag_, {});
-    ASSERT_TRUE(model_.has_value()) << Diagnostics();
-    ASSERT_FALSE(diag_.has_errors()) << Diagnostics();
-    prog_ = eval::Compile(*model_);
-    slots_ = prog_.initial_slots;
-    const sema::RunSpec& run = model_->runs.at(0);
-    for (auto [id, v] : run.data) slots_[static_cast<size_t>(id)] = v;
-    rt_.tables.assign(model_->tables.size(), {});
-    for (size_t i = 0; i < run.tables.size() && i < rt_.tables.size(); ++i) {
-      rt_.tables[i].x = run.tables[i].x;
-      rt_.tables[i].y = run.tables[i].y;
-    }
-    rt_.memory.assign(prog_.memory_count, {});
-    eval::Execute(prog_.initial, slots_.data(), &rt_);
-    eval::Execute(prog_.breakpoints, slots_.data(), &rt_);  // as the driver does before a run
-    system_.emplace(prog_, slots_.data(), &rt_);
-  }
-
-  std::string Diagnostics() const {
-    std::string out;
-    for (const Diagnostic& d : diag_.diagnostics()) out += Render(d, sources_);
-    return out;
+    CompiledDeck::Load(text);
+    if (HasFatalFailure()) return;
+    system_.emplace(prog, slots.data(), &rt);
   }
 
   /// The index of state NAME among the program's states.
   size_t State(const std::string& name) const {
-    const sema::SymbolId id = model_->Find(name);
-    for (size_t j = 0; j < prog_.state_slots.size(); ++j)
-      if (prog_.state_slots[j] == id) return j;
+    const sema::SymbolId id = model->Find(name);
+    for (size_t j = 0; j < prog.state_slots.size(); ++j)
+      if (prog.state_slots[j] == id) return j;
     ADD_FAILURE() << name << " is not a state";
     return 0;
   }
-  size_t n() const { return prog_.state_slots.size(); }
+  size_t n() const { return prog.state_slots.size(); }
 
   /// The exact Jacobian at (t, y), one seed direction per column.
   Matrix Exact(double t, const std::vector<double>& y) {
@@ -98,12 +75,6 @@ class JacobianTest : public ::testing::Test {
             << "row " << i << " column " << j;
   }
 
-  SourceSet sources_;
-  DiagnosticSink diag_;
-  std::optional<sema::Model> model_;
-  eval::Program prog_;
-  std::vector<double> slots_;
-  eval::Runtime rt_;
   std::optional<ModelSystem> system_;
 };
 

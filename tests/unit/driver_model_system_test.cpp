@@ -10,11 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "base/diagnostics.hpp"
 #include "driver/model_system.hpp"
-#include "eval/program.hpp"
-#include "parse/parse_deck.hpp"
-#include "sema/analyze.hpp"
+#include "driver_test_support.hpp"
 
 namespace csmp::driver {
 namespace {
@@ -31,29 +28,11 @@ std::string Deck(int n) {
   return text + "TIMER FINTIM=1.0, PRDEL=0.5\nEND\nSTOP\n";
 }
 
-struct Loaded {
-  SourceSet sources;
-  DiagnosticSink diag;
-  std::optional<sema::Model> model;
-  eval::Program prog;
-  std::vector<double> slots;
-  eval::Runtime rt;
-};
-
-void Load(int n, Loaded& l) {
-  ast::Deck deck = parse::ParseText(l.sources, "deck.csmp", Deck(n), l.diag);
-  ASSERT_FALSE(l.diag.has_errors());
-  l.model = sema::Analyze(deck, l.diag, {});
-  ASSERT_TRUE(l.model.has_value());
-  l.prog = eval::Compile(*l.model);
-  l.slots = l.prog.initial_slots;
-  eval::Execute(l.prog.initial, l.slots.data(), &l.rt);
-}
-
 TEST(ModelSystemDerivatives, EveryStateInAndEveryRateOutForOneToNineStates) {
   for (int n = 1; n <= 9; ++n) {
-    Loaded l;
-    Load(n, l);
+    CompiledDeck l;
+    l.Load(Deck(n));
+    ASSERT_FALSE(::testing::Test::HasFatalFailure());
     ASSERT_EQ(l.prog.state_slots.size(), static_cast<size_t>(n));
     ModelSystem system(l.prog, l.slots.data(), &l.rt);
     std::vector<double> y(n), ydot(n, -1.0);
@@ -74,8 +53,9 @@ TEST(ModelSystemDerivatives, ARateWithoutAValueFailsWhereverItStands) {
     for (int bad = 0; bad < n; ++bad) {
       for (double v :
            {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-        Loaded l;
-        Load(n, l);
+        CompiledDeck l;
+        l.Load(Deck(n));
+        ASSERT_FALSE(::testing::Test::HasFatalFailure());
         ModelSystem system(l.prog, l.slots.data(), &l.rt);
         std::vector<double> y(n, 0.5), ydot(n);
         y[bad] = v;
