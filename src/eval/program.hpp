@@ -332,6 +332,17 @@ Program Compile(const sema::Model& model);
 /// must be fused again (Execute would run the old stream).
 void Fuse(Block& block);
 
+/// `count` consecutive copies of the `length` instructions of a block from `start` on, copy k
+/// being the first with its dst, a and b moved by k times `stride[j]` (instruction j; `b`'s
+/// stride is 0 where it is a count): pure arithmetic only, no switch, no table, no memory.
+struct Repeat {
+  size_t start = 0, length = 0, count = 0;
+  std::vector<Instr> stride;
+};
+/// The runs of at least `min_count` copies in `block`, in order and disjoint; a copy starts
+/// where a statement starts and spans at most four statements. None in a block with jumps.
+std::vector<Repeat> FindRepeats(const Block& block, size_t min_count);
+
 /// Points every user-subprogram call of the program at `caller`.
 void BindExternal(Program& program, ExternalCaller* caller);
 

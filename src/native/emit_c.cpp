@@ -27,6 +27,9 @@ using eval::Opcode;
 /// 4.2 s and 144 MB.
 constexpr size_t kPart = 100;
 
+/// Copies of a run of statements that make a loop (eval::FindRepeats).
+constexpr size_t kMinCopies = 4;
+
 const char* Function(Opcode op) {
   switch (op) {
     case Opcode::kPow:
@@ -66,16 +69,41 @@ const char* Function(Opcode op) {
 
 bool Binary(Opcode op) { return op == Opcode::kPow || op == Opcode::kPowI || op == Opcode::kAtan2; }
 
-/// Appends the C statement of `in`; false when the instruction is not covered.
-bool Statement(const Instr& in, fmt::memory_buffer& out) {
+/// A slot operand: s[base], or in a loop over repeated statements s[base + stride * k].
+struct Slot {
+  int base = 0;
+  int stride = 0;
+  Slot operator+(int offset) const { return {base + offset, stride}; }
+};
+
+}  // namespace
+}  // namespace csmp::native
+
+template <>
+struct fmt::formatter<csmp::native::Slot> {
+  constexpr auto parse(format_parse_context& ctx) { return ctx.begin(); }
+  template <typename Context>
+  auto format(const csmp::native::Slot& slot, Context& ctx) const {
+    if (slot.stride == 0) return fmt::format_to(ctx.out(), FMT_COMPILE("s[{}]"), slot.base);
+    return fmt::format_to(ctx.out(), FMT_COMPILE("s[{} + {} * k]"), slot.base, slot.stride);
+  }
+};
+
+namespace csmp::native {
+namespace {
+
+/// Appends the C statement of `in`, its slots moved by `stride` times the loop's k when
+/// given; false when the instruction is not covered.
+bool Statement(const Instr& in, const Instr* stride, fmt::memory_buffer& out) {
   if (in.m >= 0) return false;  // a switch of DYNAMIC: its mode is the runtime's
-  const int d = in.dst, a = in.a, b = in.b;
+  const Slot d{in.dst, stride ? stride->dst : 0}, a{in.a, stride ? stride->a : 0},
+      b{in.b, stride ? stride->b : 0};
   auto arith = [&](char op) {
-    fmt::format_to(fmt::appender(out), FMT_COMPILE("  s[{}] = s[{}] {} s[{}];\n"), d, a, op, b);
+    fmt::format_to(fmt::appender(out), FMT_COMPILE("  {} = {} {} {};\n"), d, a, op, b);
   };
   switch (in.op) {
     case Opcode::kMov:
-      fmt::format_to(fmt::appender(out), FMT_COMPILE("  s[{}] = s[{}];\n"), d, a);
+      fmt::format_to(fmt::appender(out), FMT_COMPILE("  {} = {};\n"), d, a);
       return true;
     case Opcode::kAdd:
       arith('+');
@@ -90,39 +118,37 @@ bool Statement(const Instr& in, fmt::memory_buffer& out) {
       arith('/');
       return true;
     case Opcode::kNeg:
-      fmt::format_to(fmt::appender(out), "  s[{}] = -s[{}];\n", d, a);
+      fmt::format_to(fmt::appender(out), "  {} = -{};\n", d, a);
       return true;
     case Opcode::kEq:
     case Opcode::kNe:
-      fmt::format_to(fmt::appender(out), "  s[{}] = s[{}] {} s[{}] ? 1.0 : 0.0;\n", d, a,
+      fmt::format_to(fmt::appender(out), "  {} = {} {} {} ? 1.0 : 0.0;\n", d, a,
                      in.op == Opcode::kEq ? "==" : "!=", b);
       return true;
     case Opcode::kAnd:
     case Opcode::kOr:
-      fmt::format_to(fmt::appender(out), "  s[{}] = (s[{}] != 0 {} s[{}] != 0) ? 1.0 : 0.0;\n", d,
-                     a, in.op == Opcode::kAnd ? "&&" : "||", b);
+      fmt::format_to(fmt::appender(out), "  {} = ({} != 0 {} {} != 0) ? 1.0 : 0.0;\n", d, a,
+                     in.op == Opcode::kAnd ? "&&" : "||", b);
       return true;
     case Opcode::kNot:
-      fmt::format_to(fmt::appender(out), "  s[{}] = s[{}] == 0 ? 1.0 : 0.0;\n", d, a);
+      fmt::format_to(fmt::appender(out), "  {} = {} == 0 ? 1.0 : 0.0;\n", d, a);
       return true;
     case Opcode::kMax:
     case Opcode::kMin: {
       const char* f = in.op == Opcode::kMax ? "fmax" : "fmin";
-      fmt::format_to(fmt::appender(out), "  {{ double m = s[{}];", a);
-      for (int i = 1; i < b; ++i)
-        fmt::format_to(fmt::appender(out), " m = {}(m, s[{}]);", f, a + i);
-      fmt::format_to(fmt::appender(out), " s[{}] = m; }}\n", d);
+      fmt::format_to(fmt::appender(out), "  {{ double m = {};", a);
+      for (int i = 1; i < in.b; ++i)
+        fmt::format_to(fmt::appender(out), " m = {}(m, {});", f, a + i);
+      fmt::format_to(fmt::appender(out), " {} = m; }}\n", d);
       return true;
     }
     case Opcode::kDim:
       fmt::format_to(fmt::appender(out),
-                     "  {{ const double x = s[{}], y = s[{}]; s[{}] = x > y ? x - y : 0.0; }}\n", a,
-                     b, d);
+                     "  {{ const double x = {}, y = {}; {} = x > y ? x - y : 0.0; }}\n", a, b, d);
       return true;
     case Opcode::kMod:
       fmt::format_to(fmt::appender(out),
-                     "  {{ const double x = s[{}], y = s[{}]; s[{}] = x - trunc(x / y) * y; }}\n",
-                     a, b, d);
+                     "  {{ const double x = {}, y = {}; {} = x - trunc(x / y) * y; }}\n", a, b, d);
       return true;
     default:
       break;
@@ -130,9 +156,9 @@ bool Statement(const Instr& in, fmt::memory_buffer& out) {
   const char* f = Function(in.op);
   if (f == nullptr) return false;  // handed back to the interpreter
   if (Binary(in.op))
-    fmt::format_to(fmt::appender(out), "  s[{}] = {}(s[{}], s[{}]);\n", d, f, a, b);
+    fmt::format_to(fmt::appender(out), "  {} = {}({}, {});\n", d, f, a, b);
   else
-    fmt::format_to(fmt::appender(out), "  s[{}] = {}(s[{}]);\n", d, f, a);
+    fmt::format_to(fmt::appender(out), "  {} = {}({});\n", d, f, a);
   return true;
 }
 
@@ -217,8 +243,10 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
                  block.code.size());
   out.append(std::string_view(kPrologue));
   constexpr const char* kParams = "double* s, const void* b, void* rt, csmp_step step";
-  size_t parts = 0;
-  for (size_t pc = 0; pc < block.code.size(); ++pc) {
+  const std::vector<eval::Repeat> repeats = eval::FindRepeats(block, kMinCopies);
+  auto next_repeat = repeats.begin();
+  size_t parts = 0, in_part = kPart;
+  for (size_t pc = 0; pc < block.code.size();) {
     const Instr& in = block.code[pc];
     if (in.op == Opcode::kImplStart || in.op == Opcode::kImplTest) {
       auto mark = eval::MarksEndingFrom(block, pc + 1);  // the statement that holds pc
@@ -227,14 +255,29 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
         why += fmt::format(" (in {}, line {})", mark->what, mark->loc.line);
       return std::nullopt;
     }
-    if (pc % kPart == 0) {
-      if (pc > 0) out.append(std::string_view("}\n"));
+    const bool repeat = next_repeat != repeats.end() && next_repeat->start == pc;
+    if (in_part >= kPart || (repeat && in_part + next_repeat->length > kPart && in_part > 0)) {
+      if (parts > 0) out.append(std::string_view("}\n"));
       fmt::format_to(fmt::appender(out),
                      "__attribute__((noinline)) static void csmp_part{}({}) {{\n", parts++,
                      kParams);
+      in_part = 0;
     }
-    if (!Statement(in, out))
+    if (repeat) {  // the copies as one loop: copy k's slots are the first's moved by k strides
+      const eval::Repeat& r = *next_repeat++;
+      fmt::format_to(fmt::appender(out), "  for (long k = 0; k < {}; ++k) {{\n", r.count);
+      for (size_t j = 0; j < r.length; ++j)
+        if (!Statement(block.code[pc + j], &r.stride[j], out))
+          fmt::format_to(fmt::appender(out), "  step(b, {} + {} * k, s, rt);\n", pc + j, r.length);
+      out.append(std::string_view("  }\n"));
+      in_part += r.length;
+      pc += r.length * r.count;
+      continue;
+    }
+    if (!Statement(in, nullptr, out))
       fmt::format_to(fmt::appender(out), FMT_COMPILE("  step(b, {}, s, rt);\n"), pc);
+    ++in_part;
+    ++pc;
   }
   if (parts > 0) out.append(std::string_view("}\n"));
   fmt::format_to(fmt::appender(out), "void csmp_block({}) {{\n", kParams);

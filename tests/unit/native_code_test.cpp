@@ -1,6 +1,7 @@
 // Native code (native/native.hpp): a block compiled by the system's C compiler gives the
 // values worked out by hand, and the interpreter's bit for bit; what it does not cover is
-// named; the cache is used on the second load and a failing compiler leaves nothing.
+// named; repeated statements are one loop; the cache is used on the second load and a
+// failing compiler leaves nothing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -127,6 +128,38 @@ TEST(NativeCode, GivesTheValuesByHandAndTheInterpretersBitForBit) {
       EXPECT_DOUBLE_EQ(native[m.out[n - 1]], 3.0);  // ABS(2) + 1
     }
   }
+  fs::remove_all(cache);
+}
+
+TEST(NativeCode, RepeatedStatementsAreOneLoopWithTheInterpretersValues) {
+  // Y(i) = K*(X(i-1) - X(i)), i = 2..40: 39 copies of two instructions, one C loop.
+  LineOfStatements line(40);
+  eval::Program p = eval::Compile(line.b.m);
+  std::string why;
+  std::optional<std::string> source = GenerateC(p.dynamic, why);
+  ASSERT_TRUE(source.has_value()) << why;
+  EXPECT_NE(source->find("for (long k = 0; k < 39; ++k)"), std::string::npos) << *source;
+  EXPECT_EQ(source->find("for (long k", source->find("for (long k") + 1), std::string::npos);
+  EXPECT_LT(source->size(), 2000u);  // the copies are not written out
+  const std::string cache = TempCache("repeat");
+  std::unique_ptr<Code> code = Build(p, cache);
+  ASSERT_NE(code, nullptr);
+  eval::Program compiled = p;
+  compiled.dynamic.native = code->entry();
+  std::vector<double> interpreted = p.initial_slots, native = p.initial_slots;
+  for (auto* s : {&interpreted, &native}) {
+    (*s)[line.k] = 0.3;
+    for (int i = 0; i < 40; ++i) (*s)[static_cast<size_t>(line.x1 + i)] = std::sin(i) * (i + 1);
+    eval::Execute(p.breakpoints, s->data());
+  }
+  eval::Execute(p.dynamic, interpreted.data());
+  eval::Execute(compiled.dynamic, native.data());
+  for (size_t i = 0; i < native.size(); ++i)
+    EXPECT_TRUE(SameBits(native[i], interpreted[i])) << "slot " << i;
+  for (int i = 2; i <= 40; ++i)  // by hand: 0.3 * (X(i-1) - X(i))
+    EXPECT_EQ(native[static_cast<size_t>(line.y2 + i - 2)],
+              0.3 * (std::sin(i - 2) * (i - 1) - std::sin(i - 1) * i))
+        << "Y" << i;
   fs::remove_all(cache);
 }
 
