@@ -3,7 +3,8 @@
 // other instruction (a switch with its locked mode, a memory block, a table, a FORTRAN call)
 // is a call back into the interpreter for that one instruction, so it means exactly what it
 // means interpreted. Only jumps cannot be handed back one at a time: a block with procedural
-// code or an implicit loop stays interpreted as a whole.
+// code or an implicit loop stays interpreted as a whole. Runs of repeated statements
+// (eval::FindRepeats) become loops that execute the same statements in the same order.
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
@@ -69,12 +70,16 @@ const char* Function(Opcode op) {
 
 bool Binary(Opcode op) { return op == Opcode::kPow || op == Opcode::kPowI || op == Opcode::kAtan2; }
 
-/// A slot operand: s[base], or in a loop over repeated statements s[base + stride * k].
+/// A slot operand: s[base], or in a loop over repeated statements s[base + stride * k], or
+/// there the loop's local copy r<base> of a slot no copy moves onto.
 struct Slot {
   int base = 0;
   int stride = 0;
-  Slot operator+(int offset) const { return {base + offset, stride}; }
+  bool local = false;
 };
+
+/// The slots the loop of repeated statements keeps in local variables, increasing.
+using Locals = std::vector<int32_t>;
 
 }  // namespace
 }  // namespace csmp::native
@@ -84,6 +89,7 @@ struct fmt::formatter<csmp::native::Slot> {
   constexpr auto parse(format_parse_context& ctx) { return ctx.begin(); }
   template <typename Context>
   auto format(const csmp::native::Slot& slot, Context& ctx) const {
+    if (slot.local) return fmt::format_to(ctx.out(), FMT_COMPILE("r{}"), slot.base);
     if (slot.stride == 0) return fmt::format_to(ctx.out(), FMT_COMPILE("s[{}]"), slot.base);
     return fmt::format_to(ctx.out(), FMT_COMPILE("s[{} + {} * k]"), slot.base, slot.stride);
   }
@@ -92,12 +98,19 @@ struct fmt::formatter<csmp::native::Slot> {
 namespace csmp::native {
 namespace {
 
-/// Appends the C statement of `in`, its slots moved by `stride` times the loop's k when
-/// given; false when the instruction is not covered.
-bool Statement(const Instr& in, const Instr* stride, fmt::memory_buffer& out) {
+/// Appends the C statement of `in`, its slots moved by `stride` times the loop's k and
+/// those in `locals` read and written as the loop's variables when given; false when the
+/// instruction is not covered.
+bool Statement(const Instr& in, const Instr* stride, const Locals* locals,
+               fmt::memory_buffer& out) {
   if (in.m >= 0) return false;  // a switch of DYNAMIC: its mode is the runtime's
-  const Slot d{in.dst, stride ? stride->dst : 0}, a{in.a, stride ? stride->a : 0},
-      b{in.b, stride ? stride->b : 0};
+  auto at = [&](int base, int moved) {
+    const bool local =
+        moved == 0 && locals != nullptr && std::binary_search(locals->begin(), locals->end(), base);
+    return Slot{base, moved, local};
+  };
+  const Slot d = at(in.dst, stride ? stride->dst : 0), a = at(in.a, stride ? stride->a : 0),
+             b = at(in.b, stride ? stride->b : 0);
   auto arith = [&](char op) {
     fmt::format_to(fmt::appender(out), FMT_COMPILE("  {} = {} {} {};\n"), d, a, op, b);
   };
@@ -138,7 +151,7 @@ bool Statement(const Instr& in, const Instr* stride, fmt::memory_buffer& out) {
       const char* f = in.op == Opcode::kMax ? "fmax" : "fmin";
       fmt::format_to(fmt::appender(out), "  {{ double m = {};", a);
       for (int i = 1; i < in.b; ++i)
-        fmt::format_to(fmt::appender(out), " m = {}(m, {});", f, a + i);
+        fmt::format_to(fmt::appender(out), " m = {}(m, {});", f, at(a.base + i, a.stride));
       fmt::format_to(fmt::appender(out), " {} = m; }}\n", d);
       return true;
     }
@@ -160,6 +173,88 @@ bool Statement(const Instr& in, const Instr* stride, fmt::memory_buffer& out) {
   else
     fmt::format_to(fmt::appender(out), "  {} = {}({});\n", d, f, a);
   return true;
+}
+
+// What each opcode's a and b are (eval/ops.def): "A" a slot, "AB" two, "V" b slots from a.
+constexpr const char* kOperands[] = {
+#define CSMP_OP(name, operands) #operands,
+#include "eval/ops.def"
+};
+
+/// The slots instruction `in` of a loop reads or writes, with their strides.
+template <typename Fn>
+void ForEachSlot(const Instr& in, const Instr& stride, Fn&& fn) {
+  const std::string_view kind = kOperands[static_cast<size_t>(in.op)];
+  fn(in.dst, stride.dst);
+  if (kind == "V") {
+    for (int i = 0; i < in.b; ++i) fn(in.a + i, stride.a);
+    return;
+  }
+  fn(in.a, stride.a);
+  if (kind == "AB") fn(in.b, stride.b);
+}
+
+/// The slots of run `r` (from `pc`) that no copy moves onto: the same slot in every copy (a
+/// temporary, a parameter) that no moving operand ever reaches. Kept in locals, the C
+/// compiler holds them in registers, which it may not do for s[] itself (a store to
+/// s[12 + k] might be a store to s[7] for all it knows).
+Locals Fixed(const eval::Block& block, size_t pc, const eval::Repeat& r) {
+  Locals fixed;
+  std::vector<std::pair<int, int>> moving;  // (first slot, stride)
+  for (size_t j = 0; j < r.length; ++j)
+    ForEachSlot(block.code[pc + j], r.stride[j], [&](int slot, int stride) {
+      if (stride == 0)
+        fixed.push_back(slot);
+      else
+        moving.emplace_back(slot, stride);
+    });
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  const auto count = static_cast<long>(r.count);
+  auto reached = [&](int slot) {
+    for (auto [first, stride] : moving) {
+      const long gap = slot - first;
+      if (gap % stride == 0 && gap / stride >= 0 && gap / stride < count) return true;
+    }
+    return false;
+  };
+  fixed.erase(std::remove_if(fixed.begin(), fixed.end(), reached), fixed.end());
+  return fixed;
+}
+
+/// Run `r` of repeated statements from `pc` as one C loop: copy k's slots are the first's
+/// moved by k strides; the fixed slots are read into locals before it and written back
+/// after it (the same values in the slots as the statements written out leave).
+void Loop(const eval::Block& block, size_t pc, const eval::Repeat& r, fmt::memory_buffer& out) {
+  Locals locals = Fixed(block, pc, r);
+  fmt::memory_buffer body;
+  for (size_t j = 0; j < r.length; ++j)
+    if (!Statement(block.code[pc + j], &r.stride[j], &locals, body)) {
+      locals.clear();  // the interpreter's step reads and writes s[] itself
+      break;
+    }
+  if (locals.empty()) {
+    body.clear();
+    for (size_t j = 0; j < r.length; ++j)
+      if (!Statement(block.code[pc + j], &r.stride[j], nullptr, body))
+        fmt::format_to(fmt::appender(body), "  step(b, {} + {} * k, s, rt);\n", pc + j, r.length);
+  }
+  std::vector<uint8_t> written(locals.size(), 0);
+  for (size_t j = 0; j < r.length; ++j) {
+    const auto w = std::lower_bound(locals.begin(), locals.end(), block.code[pc + j].dst);
+    if (r.stride[j].dst == 0 && w != locals.end() && *w == block.code[pc + j].dst)
+      written[static_cast<size_t>(w - locals.begin())] = 1;
+  }
+  out.append(std::string_view("  {\n"));
+  for (int32_t slot : locals)
+    fmt::format_to(fmt::appender(out), "  double r{} = s[{}];\n", slot, slot);
+  fmt::format_to(fmt::appender(out), "  for (long k = 0; k < {}; ++k) {{\n", r.count);
+  out.append(std::string_view(body.data(), body.size()));
+  out.append(std::string_view("  }\n"));
+  for (size_t i = 0; i < locals.size(); ++i)
+    if (written[i] != 0)
+      fmt::format_to(fmt::appender(out), "  s[{}] = r{};\n", locals[i], locals[i]);
+  out.append(std::string_view("  }\n"));
 }
 
 // The interpreter's PowInt (eval/execute_impl.hpp) for IEEE arithmetic, operation for
@@ -236,8 +331,8 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
     why = "it has procedural code (a PROCEDURE or NOSORT section)";
     return std::nullopt;
   }
-  // Into a memory buffer through fmt::appender: chain-10000's 90 000 instructions make about
-  // 2.5 MB of C on every run (the source is what the cache key hashes).
+  // Into a memory buffer through fmt::appender: a large model whose statements do not repeat
+  // makes megabytes of C on every run (the source is what the cache key hashes).
   fmt::memory_buffer out;
   fmt::format_to(fmt::appender(out), "/* csmp: native code of a block of {} instructions */\n",
                  block.code.size());
@@ -265,16 +360,12 @@ std::optional<std::string> GenerateC(const eval::Block& block, std::string& why)
     }
     if (repeat) {  // the copies as one loop: copy k's slots are the first's moved by k strides
       const eval::Repeat& r = *next_repeat++;
-      fmt::format_to(fmt::appender(out), "  for (long k = 0; k < {}; ++k) {{\n", r.count);
-      for (size_t j = 0; j < r.length; ++j)
-        if (!Statement(block.code[pc + j], &r.stride[j], out))
-          fmt::format_to(fmt::appender(out), "  step(b, {} + {} * k, s, rt);\n", pc + j, r.length);
-      out.append(std::string_view("  }\n"));
+      Loop(block, pc, r, out);
       in_part += r.length;
       pc += r.length * r.count;
       continue;
     }
-    if (!Statement(in, nullptr, out))
+    if (!Statement(in, nullptr, nullptr, out))
       fmt::format_to(fmt::appender(out), FMT_COMPILE("  step(b, {}, s, rt);\n"), pc);
     ++in_part;
     ++pc;

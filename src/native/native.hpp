@@ -20,9 +20,9 @@
 namespace csmp::native {
 
 /// The C source of `block` as `csmp_block`, an eval::NativeFn: arithmetic and the pure
-/// library functions in C, every other instruction handed back to the interpreter one at a
-/// time. nullopt, with the reason in `why`, for a block with jumps (procedural code, an
-/// implicit loop), which stays interpreted.
+/// library functions in C, runs of repeated statements as loops, every other instruction
+/// handed back to the interpreter one at a time. nullopt, with the reason in `why`, for a block
+/// with jumps (procedural code, an implicit loop), which stays interpreted.
 std::optional<std::string> GenerateC(const eval::Block& block, std::string& why);
 
 /// Where compiled code is kept: $CSMP_CACHE_DIR, else $XDG_CACHE_HOME/csmp, else

@@ -163,6 +163,35 @@ TEST(NativeCode, RepeatedStatementsAreOneLoopWithTheInterpretersValues) {
   fs::remove_all(cache);
 }
 
+TEST(NativeCode, ALoopKeepsNoLocalCopyOfASlotItsCopiesMoveOnto) {
+  // s[10 + k] = s[9 + k] + s[12], k = 0..5: s[12] is the same operand in every copy, and
+  // also the third copy's result and the fourth's moving operand. A local copy of it,
+  // read before the loop, would give the copies after the third the old value.
+  eval::Block block;
+  for (int32_t k = 0; k < 6; ++k) {
+    block.code.push_back({eval::Opcode::kAdd, 10 + k, 9 + k, 12});
+    block.marks.push_back({block.code.size(), 10 + k, {}, "'Y'"});
+  }
+  std::string why;
+  std::optional<std::string> source = GenerateC(block, why);
+  ASSERT_TRUE(source.has_value()) << why;
+  ASSERT_NE(source->find("for (long k = 0; k < 6; ++k)"), std::string::npos) << *source;
+  EXPECT_EQ(source->find("r12"), std::string::npos) << *source;
+  const std::string cache = TempCache("moved-onto");
+  std::unique_ptr<Code> code = Load(*source, cache, why);
+  ASSERT_NE(code, nullptr) << why;
+  std::vector<double> interpreted(20), native(20);
+  for (size_t i = 0; i < 20; ++i) interpreted[i] = native[i] = 0.5 + static_cast<double>(i);
+  eval::Execute(block, interpreted.data());
+  code->entry()(native.data(), &block, nullptr, nullptr);
+  for (size_t i = 0; i < 20; ++i) EXPECT_TRUE(SameBits(native[i], interpreted[i])) << "slot " << i;
+  // By hand: s9 = 9.5, s12 = 12.5 at first; s10 = 22, s11 = 34.5, s12 = 47, then s12 is 47.
+  EXPECT_EQ(native[12], 47.0);
+  EXPECT_EQ(native[13], 94.0);
+  EXPECT_EQ(native[15], 47.0 * 4);
+  fs::remove_all(cache);
+}
+
 TEST(NativeCode, ABlockWithJumpsIsNotCompiledAndSaysWhy) {
   eval::Block procedural;
   procedural.code.push_back({eval::Opcode::kJump, 0, 0, 0, 0});
