@@ -72,7 +72,7 @@ bool Moved(const Instr& prev, const Instr& next, const Instr& stride) {
 // strides as the first; 1 when there is none. `stride` receives the strides.
 size_t Copies(const std::vector<Instr>& code, size_t start, size_t length,
               std::vector<Instr>& stride) {
-  if (start + 2 * length > code.size()) return 1;
+  if (length == 0 || start + 2 * length > code.size()) return 1;
   stride.assign(length, Instr{});
   for (size_t j = 0; j < length; ++j) {
     const Instr& x = code[start + j];
@@ -91,7 +91,8 @@ size_t Copies(const std::vector<Instr>& code, size_t start, size_t length,
 
 std::vector<Repeat> FindRepeats(const Block& block, size_t min_count) {
   std::vector<Repeat> found;
-  if (!block.jump_units.empty() || min_count < 2) return found;  // a jump may land inside
+  // A jump may land inside a copy.
+  if (!block.jump_units.empty() || block.code.empty() || min_count < 2) return found;
   // Copies start where statements start.
   std::vector<size_t> starts{0};
   for (const StatementMark& m : block.marks)

@@ -70,7 +70,7 @@ TEST(FindRepeats, ACopyThatDiffersEndsTheRun) {
   EXPECT_TRUE(FindRepeats(Compile(Line(12).b.m).dynamic, 12).empty());
 }
 
-TEST(FindRepeats, ASwitchOrABlockWithJumpsIsNeverRepeated) {
+TEST(FindRepeats, ASwitchAnEmptyBlockOrABlockWithJumpsHasNoRun) {
   // ABS(X(i)) is a switch of DYNAMIC (its own mode per call): no run.
   ModelBuilder b;
   b.Add("TIME", sema::SymbolKind::kSystem);
@@ -84,6 +84,9 @@ TEST(FindRepeats, ASwitchOrABlockWithJumpsIsNeverRepeated) {
   Program p = Compile(b.m);
   ASSERT_FALSE(p.switches.empty());
   EXPECT_TRUE(FindRepeats(p.dynamic, 2).empty());
+
+  // An empty block (a DYNAMIC whose integrators read their rates from names) has none.
+  EXPECT_TRUE(FindRepeats(Block{}, 2).empty());
 
   Block jumps = Compile(Line(12).b.m).dynamic;
   jumps.jump_units.push_back({});
