@@ -228,12 +228,11 @@ Locals Fixed(const eval::Block& block, size_t pc, const eval::Repeat& r) {
 void Loop(const eval::Block& block, size_t pc, const eval::Repeat& r, fmt::memory_buffer& out) {
   Locals locals = Fixed(block, pc, r);
   fmt::memory_buffer body;
-  for (size_t j = 0; j < r.length; ++j)
-    if (!Statement(block.code[pc + j], &r.stride[j], &locals, body)) {
-      locals.clear();  // the interpreter's step reads and writes s[] itself
-      break;
-    }
-  if (locals.empty()) {
+  bool covered = true;
+  for (size_t j = 0; j < r.length && covered; ++j)
+    covered = Statement(block.code[pc + j], &r.stride[j], &locals, body);
+  if (!covered) {  // the interpreter's step reads and writes s[] itself: no locals then
+    locals.clear();
     body.clear();
     for (size_t j = 0; j < r.length; ++j)
       if (!Statement(block.code[pc + j], &r.stride[j], nullptr, body))
