@@ -1,12 +1,15 @@
 // End to end: `csmp run --native` prints what the interpreter prints, byte for byte, on
 // decks whose values are checked elsewhere against analytic solutions and published
-// tables (the thesis, five CSTRs, the oscillator, FINISH, reruns, a failing run); a deck
-// it does not cover runs interpreted after a note; the second run uses the cache.
+// tables (the thesis, five CSTRs, the oscillator, FINISH, reruns, a failing run) and on
+// every golden and model deck; a deck it does not cover runs interpreted after a note; the
+// second run uses the cache.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
 
@@ -40,6 +43,39 @@ TEST_F(Native, PrintsWhatTheInterpreterPrints) {
       EXPECT_EQ(native.err, interpreted.err) << deck;
     }
   }
+}
+
+// Every deck of tests/golden and models: the same bytes out, the same exit code and, but for
+// the note that DYNAMIC stays interpreted, the same messages, as a table and as CSV. Seven of
+// them have runs of repeated statements that native code makes loops of.
+TEST_F(Native, EveryGoldenAndModelDeckPrintsWhatTheInterpreterPrints) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> decks;
+  for (const char* dir : {"tests/golden", "models"})
+    for (const auto& f : fs::recursive_directory_iterator(fs::path(CSMP_SOURCE_DIR) / dir))
+      if (f.path().extension() == ".csmp")
+        decks.push_back(fs::relative(f.path(), CSMP_SOURCE_DIR).string());
+  std::sort(decks.begin(), decks.end());
+  ASSERT_GE(decks.size(), 80u);
+  auto without_note = [](const std::string& err) {
+    std::string kept;
+    size_t at = 0;
+    while (at < err.size()) {
+      size_t end = err.find('\n', at);
+      end = end == std::string::npos ? err.size() : end + 1;
+      if (err.compare(at, 21, "csmp: note: --native:") != 0) kept += err.substr(at, end - at);
+      at = end;
+    }
+    return kept;
+  };
+  for (const std::string& deck : decks)
+    for (std::string format : {"table", "csv"}) {
+      Outcome interpreted = RunCsmp("run --format " + format + " " + deck);
+      Outcome native = RunCsmp("run --native --format " + format + " " + deck);
+      EXPECT_EQ(native.exit_code, interpreted.exit_code) << deck;
+      EXPECT_EQ(native.out, interpreted.out) << deck << " " << format;
+      EXPECT_EQ(without_note(native.err), interpreted.err) << deck;
+    }
 }
 
 TEST_F(Native, EveryMethodGivesTheInterpretersNumbers) {
