@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -25,6 +26,7 @@ class ModelSystem final : public solve::OdeSystem {
     if (rt_ != nullptr) rt_->ResetSwitches(p_.switches.size());
     for (const eval::Switch& sw : p_.switches)
       has_modint_ = has_modint_ || sw.op == eval::Opcode::kModint;
+    FindStateRuns();
   }
 
   size_t size() const override { return p_.state_slots.size(); }
@@ -34,6 +36,13 @@ class ModelSystem final : public solve::OdeSystem {
     const size_t n = p_.state_slots.size();
     const int32_t* to = p_.state_slots.data();
     double* slots = slots_;
+    if (!state_runs_.empty()) {
+      // States in consecutive slots (a model written out element by element): a copy each.
+      for (const auto& [first, count] : state_runs_)
+        std::memcpy(slots + to[first], y + first, count * sizeof(double));
+      slots[p_.time_slot] = t;
+      return eval::Execute(p_.dynamic, slots, rt_);
+    }
     // Four at a time: on a model of many states the scatter (and the gather of the rates
     // below) cost half as much as the model's own arithmetic.
     size_t i = 0;
@@ -228,6 +237,20 @@ class ModelSystem final : public solve::OdeSystem {
   }
 
  private:
+  /// The states as runs (first state, count) whose slots are consecutive, when they are
+  /// eight or more states long on average; empty otherwise (one slot at a time then).
+  void FindStateRuns() {
+    const std::vector<int32_t>& to = p_.state_slots;
+    for (size_t j = 0; j < to.size();) {
+      size_t k = j + 1;
+      while (k < to.size() && to[k] == to[k - 1] + 1) ++k;
+      state_runs_.emplace_back(j, k - j);
+      j = k;
+    }
+    if (state_runs_.size() * kStateRunLength > to.size()) state_runs_.clear();
+  }
+  static constexpr size_t kStateRunLength = 8;
+
   /// ydot = the rates' slots; false when one is NaN or infinite (x * 0 is NaN then; two
   /// sums, so that each waits on the other's addition less).
   bool Gather(double* ydot, size_t n) const {
@@ -307,6 +330,7 @@ class ModelSystem final : public solve::OdeSystem {
   const eval::Program& p_;
   double* slots_;
   eval::Runtime* rt_;
+  std::vector<std::pair<size_t, size_t>> state_runs_;
   std::vector<int> finish_;
   std::vector<int> finish_dir_;
   bool locked_ = false;

@@ -1,7 +1,7 @@
 // ModelSystem::Derivatives: the states reach the slots and the rates come back in state
 // order, for every count of states (the loops take four at a time and then the rest), and a
 // rate without a value (NaN, or infinite: the test multiplies by zero) is seen wherever it
-// stands.
+// stands; states in consecutive slots go in as whole runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,6 +44,41 @@ TEST(ModelSystemDerivatives, EveryStateInAndEveryRateOutForOneToNineStates) {
       const double k = std::stod(name.substr(1));
       EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << name;
       EXPECT_EQ(ydot[j], 2.0 * y[j] + k) << name << " of " << n;
+    }
+  }
+}
+
+// The same system with X1..Xn in consecutive slots, in state order (their integrators come
+// first, and a symbol's slot follows the order in which statements define it): the states
+// then go in as copies of runs of slots.
+std::string ConsecutiveDeck(int n) {
+  std::string text;
+  for (int k = 1; k <= n; ++k) {
+    const std::string i = std::to_string(k);
+    text += "   X" + i + " = INTGRL(0.0, R" + i + ")\n";
+  }
+  for (int k = 1; k <= n; ++k) {
+    const std::string i = std::to_string(k);
+    text += "   R" + i + " = 2.0*X" + i + " + " + i + ".0\n";
+  }
+  return text + "TIMER FINTIM=1.0, PRDEL=0.5\nEND\nSTOP\n";
+}
+
+TEST(ModelSystemDerivatives, StatesInConsecutiveSlotsGoInWhole) {
+  for (int n = 1; n <= 20; ++n) {
+    CompiledDeck l;
+    l.Load(ConsecutiveDeck(n));
+    ASSERT_FALSE(::testing::Test::HasFatalFailure());
+    ASSERT_EQ(l.prog.state_slots.size(), static_cast<size_t>(n));
+    for (int j = 1; j < n; ++j)  // the layout this test is about
+      ASSERT_EQ(l.prog.state_slots[j], l.prog.state_slots[0] + j) << n;
+    ModelSystem system(l.prog, l.slots.data(), &l.rt);
+    std::vector<double> y(n), ydot(n, -1.0);
+    for (int j = 0; j < n; ++j) y[j] = 0.25 * (j + 1) - 1.0;
+    ASSERT_TRUE(system.Derivatives(0.0, y.data(), ydot.data())) << n;
+    for (int j = 0; j < n; ++j) {
+      EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << "X" << j + 1 << " of " << n;
+      EXPECT_EQ(ydot[j], 2.0 * y[j] + (j + 1)) << "X" << j + 1 << " of " << n;
     }
   }
 }
