@@ -37,9 +37,7 @@ class ModelSystem final : public solve::OdeSystem {
     const int32_t* to = p_.state_slots.data();
     double* slots = slots_;
     if (!state_runs_.empty()) {
-      // States in consecutive slots (a model written out element by element): a copy each.
-      for (const auto& [first, count] : state_runs_)
-        std::memcpy(slots + to[first], y + first, count * sizeof(double));
+      CopyStateRuns(y);
       slots[p_.time_slot] = t;
       return eval::Execute(p_.dynamic, slots, rt_);
     }
@@ -250,6 +248,12 @@ class ModelSystem final : public solve::OdeSystem {
     if (state_runs_.size() * kStateRunLength > to.size()) state_runs_.clear();
   }
   static constexpr size_t kStateRunLength = 8;
+  /// States in consecutive slots (a model written out element by element): a copy each.
+  /// Out of line: the small models' path through Evaluate stays as short as it was.
+  [[gnu::noinline]] void CopyStateRuns(const double* y) {
+    for (const auto& [first, count] : state_runs_)
+      std::memcpy(slots_ + p_.state_slots[first], y + first, count * sizeof(double));
+  }
 
   /// ydot = the rates' slots; false when one is NaN or infinite (x * 0 is NaN then; two
   /// sums, so that each waits on the other's addition less).
