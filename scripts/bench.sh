@@ -118,7 +118,8 @@ ratios() {
     "M2 chain-10000 MILNE --native|$csmp run $chain --format csv --method MILNE --native|$peer chain 10000"
   )
   # --native rows: the code is compiled into a cache of the benchmark's own during the
-  # warm-up pair (chain-10000: about 20 s once), so the timed pairs load it from there.
+  # warm-up pair (chain-10000: under a second since its statements are one loop), so the
+  # timed pairs load it from there.
   export CSMP_CACHE_DIR="$out/native-cache"
   machine_line
   echo "runs: 1 warm-up pair + $runs timed pairs per row, alternating; whole processes, output to /dev/null"
@@ -252,7 +253,12 @@ equal_accuracy() {
     "M2 chain-10000 (RKS; peer CVODE Adams)|$csmp run $chain --format csv|chain 10000|$m2|X1=x1 V1=v1"
     "M2 chain-10000 (RKS; peer ARKODE Dormand-Prince)|$csmp run $chain --format csv|chain 10000 dp5|$m2|X1=x1 V1=v1"
     "M2 chain-10000 --method MILNE|$csmp run $chain --format csv --method MILNE|chain 10000|$m2|X1=x1 V1=v1"
+    "M2 chain-10000 --native (RKS; peer CVODE Adams)|$csmp run $chain --format csv --native|chain 10000|$m2|X1=x1 V1=v1"
+    "M2 chain-10000 --native (RKS; peer ARKODE Dormand-Prince)|$csmp run $chain --format csv --native|chain 10000 dp5|$m2|X1=x1 V1=v1"
+    "M2 chain-10000 --native --method MILNE|$csmp run $chain --format csv --native --method MILNE|chain 10000|$m2|X1=x1 V1=v1"
   )
+  # --native rows: compiled by their first (untimed) run into the benchmark's own cache.
+  export CSMP_CACHE_DIR="$out/native-cache"
   local scales=(1e3 1e2 1e1 1 1e-1 1e-2 1e-3 1e-4 1e-5 1e-6 1e-7)
   machine_line
   echo "runs: 1 warm-up pair + $runs timed pairs per row, alternating; the peer at the loosest"
