@@ -203,4 +203,14 @@ const char* OpcodeName(Opcode op) {
   return "?";
 }
 
+const char* OpcodeOperands(Opcode op) {
+  switch (op) {
+#define CSMP_OP(name, operands) \
+  case Opcode::k##name:         \
+    return #operands;
+#include "eval/ops.def"
+  }
+  return "?";
+}
+
 }  // namespace csmp::eval

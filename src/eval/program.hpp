@@ -23,6 +23,9 @@ enum class Opcode : uint8_t {
 #include "eval/ops.def"
 };
 const char* OpcodeName(Opcode op);
+/// What the opcode's a and b are (eval/ops.def): "A" a slot, "AB" two slots, "V" b slots
+/// from a (b a count), and the other letters that file lists.
+const char* OpcodeOperands(Opcode op);
 
 struct Instr {
   Opcode op;

@@ -6,6 +6,7 @@
 // the machine code (which on a large model no longer fits the processor's caches).
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "eval/program.hpp"
@@ -59,7 +60,7 @@ bool Repeatable(const Instr& in) {
   }
 }
 
-bool Counted(Opcode op) { return op == Opcode::kMax || op == Opcode::kMin; }
+bool Counted(Opcode op) { return std::string_view(OpcodeOperands(op)) == "V"; }
 
 // `next` is `prev` moved by `stride` (dst, a and b; c and the rest equal).
 bool Moved(const Instr& prev, const Instr& next, const Instr& stride) {

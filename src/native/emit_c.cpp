@@ -175,16 +175,10 @@ bool Statement(const Instr& in, const Instr* stride, const Locals* locals,
   return true;
 }
 
-// What each opcode's a and b are (eval/ops.def): "A" a slot, "AB" two, "V" b slots from a.
-constexpr const char* kOperands[] = {
-#define CSMP_OP(name, operands) #operands,
-#include "eval/ops.def"
-};
-
 /// The slots instruction `in` of a loop reads or writes, with their strides.
 template <typename Fn>
 void ForEachSlot(const Instr& in, const Instr& stride, Fn&& fn) {
-  const std::string_view kind = kOperands[static_cast<size_t>(in.op)];
+  const std::string_view kind = eval::OpcodeOperands(in.op);
   fn(in.dst, stride.dst);
   if (kind == "V") {
     for (int i = 0; i < in.b; ++i) fn(in.a + i, stride.a);
