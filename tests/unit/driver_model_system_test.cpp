@@ -28,23 +28,28 @@ std::string Deck(int n) {
   return text + "TIMER FINTIM=1.0, PRDEL=0.5\nEND\nSTOP\n";
 }
 
+// Derivatives at states y_j = 0.25 (j + 1) - 1 of the loaded deck's n states: each state in
+// its slot, and each rate 2 Xk + k for the Xk its slot names.
+void ExpectStatesInAndRatesOut(CompiledDeck& l, int n) {
+  ModelSystem system(l.prog, l.slots.data(), &l.rt);
+  std::vector<double> y(n), ydot(n, -1.0);
+  for (int j = 0; j < n; ++j) y[j] = 0.25 * (j + 1) - 1.0;
+  ASSERT_TRUE(system.Derivatives(0.0, y.data(), ydot.data())) << n;
+  for (int j = 0; j < n; ++j) {
+    const std::string& name = l.model->symbols[l.prog.state_slots[j]].name;
+    const double k = std::stod(name.substr(1));
+    EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << name << " of " << n;
+    EXPECT_EQ(ydot[j], 2.0 * y[j] + k) << name << " of " << n;
+  }
+}
+
 TEST(ModelSystemDerivatives, EveryStateInAndEveryRateOutForOneToNineStates) {
   for (int n = 1; n <= 9; ++n) {
     CompiledDeck l;
     l.Load(Deck(n));
     ASSERT_FALSE(::testing::Test::HasFatalFailure());
     ASSERT_EQ(l.prog.state_slots.size(), static_cast<size_t>(n));
-    ModelSystem system(l.prog, l.slots.data(), &l.rt);
-    std::vector<double> y(n), ydot(n, -1.0);
-    for (int j = 0; j < n; ++j) y[j] = 0.25 * (j + 1) - 1.0;
-    ASSERT_TRUE(system.Derivatives(0.0, y.data(), ydot.data())) << n;
-    for (int j = 0; j < n; ++j) {
-      // State j is Xk for the k its slot names.
-      const std::string& name = l.model->symbols[l.prog.state_slots[j]].name;
-      const double k = std::stod(name.substr(1));
-      EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << name;
-      EXPECT_EQ(ydot[j], 2.0 * y[j] + k) << name << " of " << n;
-    }
+    ExpectStatesInAndRatesOut(l, n);
   }
 }
 
@@ -70,16 +75,11 @@ TEST(ModelSystemDerivatives, StatesInConsecutiveSlotsGoInWhole) {
     l.Load(ConsecutiveDeck(n));
     ASSERT_FALSE(::testing::Test::HasFatalFailure());
     ASSERT_EQ(l.prog.state_slots.size(), static_cast<size_t>(n));
-    for (int j = 1; j < n; ++j)  // the layout this test is about
+    for (int j = 0; j < n; ++j) {  // the layout this test is about: Xj+1 in state j's slot
       ASSERT_EQ(l.prog.state_slots[j], l.prog.state_slots[0] + j) << n;
-    ModelSystem system(l.prog, l.slots.data(), &l.rt);
-    std::vector<double> y(n), ydot(n, -1.0);
-    for (int j = 0; j < n; ++j) y[j] = 0.25 * (j + 1) - 1.0;
-    ASSERT_TRUE(system.Derivatives(0.0, y.data(), ydot.data())) << n;
-    for (int j = 0; j < n; ++j) {
-      EXPECT_EQ(l.slots[l.prog.state_slots[j]], y[j]) << "X" << j + 1 << " of " << n;
-      EXPECT_EQ(ydot[j], 2.0 * y[j] + (j + 1)) << "X" << j + 1 << " of " << n;
+      ASSERT_EQ(l.model->symbols[l.prog.state_slots[j]].name, "X" + std::to_string(j + 1));
     }
+    ExpectStatesInAndRatesOut(l, n);
   }
 }
 
