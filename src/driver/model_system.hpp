@@ -33,27 +33,12 @@ class ModelSystem final : public solve::OdeSystem {
 
   /// Puts (t, y) into the slots and runs DYNAMIC (computed values and rates).
   void Evaluate(double t, const double* y) {
-    const size_t n = p_.state_slots.size();
-    const int32_t* to = p_.state_slots.data();
-    double* slots = slots_;
-    if (!state_runs_.empty()) {
+    if (!state_runs_.empty())
       CopyStateRuns(y);
-      slots[p_.time_slot] = t;
-      return eval::Execute(p_.dynamic, slots, rt_);
-    }
-    // Four at a time: on a model of many states the scatter (and the gather of the rates
-    // below) cost half as much as the model's own arithmetic.
-    size_t i = 0;
-    for (; i + 4 <= n; i += 4) {
-      const double a = y[i], b = y[i + 1], c = y[i + 2], d = y[i + 3];
-      slots[to[i]] = a;
-      slots[to[i + 1]] = b;
-      slots[to[i + 2]] = c;
-      slots[to[i + 3]] = d;
-    }
-    for (; i < n; ++i) slots[to[i]] = y[i];
-    slots[p_.time_slot] = t;
-    eval::Execute(p_.dynamic, slots, rt_);
+    else
+      ScatterStates(y);
+    slots_[p_.time_slot] = t;
+    eval::Execute(p_.dynamic, slots_, rt_);
   }
 
   /// An output point (a printed row, PREPARE, DEBUG, TERMINAL's values): DYNAMIC at
@@ -248,6 +233,23 @@ class ModelSystem final : public solve::OdeSystem {
     if (state_runs_.size() * kStateRunLength > to.size()) state_runs_.clear();
   }
   static constexpr size_t kStateRunLength = 8;
+  /// The states into their slots one at a time, four at a time: on a model of many states
+  /// the scatter (and the gather of the rates below) cost half as much as the model's own
+  /// arithmetic.
+  void ScatterStates(const double* y) {
+    const size_t n = p_.state_slots.size();
+    const int32_t* to = p_.state_slots.data();
+    double* slots = slots_;
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      const double a = y[i], b = y[i + 1], c = y[i + 2], d = y[i + 3];
+      slots[to[i]] = a;
+      slots[to[i + 1]] = b;
+      slots[to[i + 2]] = c;
+      slots[to[i + 3]] = d;
+    }
+    for (; i < n; ++i) slots[to[i]] = y[i];
+  }
   /// States in consecutive slots (a model written out element by element): a copy each.
   /// Out of line: the small models' path through Evaluate stays as short as it was.
   [[gnu::noinline]] void CopyStateRuns(const double* y) {
